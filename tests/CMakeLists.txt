@@ -10,6 +10,14 @@ target_link_libraries(colour_tests PRIVATE colourconv::colour GTest::gtest_main)
 target_compile_definitions(colour_tests PRIVATE COLOURCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(colour_tests DISCOVERY_TIMEOUT 60)
 
+file(GLOB_RECURSE FRAMEBUFFER_TESTS CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/framebuffer/*_test.cpp)
+add_executable(framebuffer_tests ${FRAMEBUFFER_TESTS})
+target_include_directories(framebuffer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(framebuffer_tests PRIVATE colourconv::framebuffer GTest::gtest_main)
+target_compile_definitions(framebuffer_tests PRIVATE COLOURCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(framebuffer_tests DISCOVERY_TIMEOUT 60)
+
 # The command line, run as a user runs it: each case executes the built
 # colourconv and checks its stdout, stderr and exit status.
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)

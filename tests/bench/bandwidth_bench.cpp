@@ -10,7 +10,7 @@
 namespace {
 
 void BM_memcpy_RGB888_4096x4096(benchmark::State& state) {
-  const std::size_t bytes = colourconv::fb::row_bytes(colourconv::fb::RGB888, 4096) * 4096;
+  const std::size_t bytes = colourconv::fb::row_bytes(colourconv::fb::formats::RGB888, 4096) * 4096;
   std::vector<unsigned char> src(bytes, 0x5a), dst(bytes);
   for (auto _ : state) {
     std::memcpy(dst.data(), src.data(), bytes);
