@@ -3,6 +3,7 @@ find_package(benchmark REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
-add_executable(colourconv_bench colorimetry_bench.cpp bandwidth_bench.cpp transform_bench.cpp)
+file(GLOB COLOURCONV_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+add_executable(colourconv_bench ${COLOURCONV_BENCHES})
 target_link_libraries(colourconv_bench PRIVATE colourconv::framebuffer colourconv::colour
                       benchmark::benchmark_main PkgConfig::LCMS2 PkgConfig::OCIO)

@@ -273,12 +273,22 @@ Permutation permutation(const KernelParams& p, std::size_t from, std::size_t to)
   return s;
 }
 
+// The main loops load and store whole unmasked vectors — masked memory
+// operations are several times slower — reading and writing up to 16 bytes
+// beyond the step's pixels while they stay inside the row; the next step
+// rewrites what was stored beyond. The tail is masked.
 template <std::size_t From, std::size_t To>
 COLOURCONV_AVX512 void permute_avx512(const std::byte* src, std::byte* dst, std::size_t width,
                                       const KernelParams& p) noexcept {
   const Permutation s = permutation(p, From, To);
   const __m512i index = _mm512_load_si512(s.index), opaque = _mm512_load_si512(s.opaque);
-  for (std::size_t x = 0; x < width; x += 16) {
+  constexpr std::size_t kRoom = (64 + (From < To ? From : To) - 1) / (From < To ? From : To);
+  std::size_t x = 0;
+  for (; x + kRoom <= width; x += 16) {
+    const __m512i v = _mm512_loadu_si512(src + From * x);
+    _mm512_storeu_si512(dst + To * x, _mm512_or_si512(_mm512_permutexvar_epi8(index, v), opaque));
+  }
+  for (; x < width; x += 16) {
     const std::size_t n = width - x < 16 ? width - x : 16;
     const __m512i v = _mm512_maskz_loadu_epi8(bytes_mask(From * n), src + From * x);
     const __m512i t = _mm512_or_si512(_mm512_permutexvar_epi8(index, v), opaque);
@@ -305,7 +315,9 @@ COLOURCONV_AVX512 void to565_avx512(const std::byte* src, std::byte* dst, std::s
   const __m256i to5_mul = _mm256_set1_epi16(kTo5Mul), to5_add = _mm256_set1_epi16(kTo5Add);
   for (std::size_t x = 0; x < width; x += 16) {
     const std::size_t n = width - x < 16 ? width - x : 16;
-    const __m512i v = _mm512_maskz_loadu_epi8(bytes_mask(3 * n), src + 3 * x);
+    // Whole 64-byte loads while they stay in the row (22 pixels); masked after.
+    const __m512i v = width - x >= 22 ? _mm512_loadu_si512(src + 3 * x)
+                                      : _mm512_maskz_loadu_epi8(bytes_mask(3 * n), src + 3 * x);
     const __m512i a = _mm512_maskz_permutexvar_epi8(even_bytes, hm_index, v);
     const __m512i fields =
         _mm512_srlv_epi16(_mm512_add_epi16(_mm512_mullo_epi16(a, mul), add), shift);
@@ -317,7 +329,10 @@ COLOURCONV_AVX512 void to565_avx512(const std::byte* src, std::byte* dst, std::s
         _mm256_or_si256(_mm256_or_si256(_mm256_slli_epi16(_mm512_castsi512_si256(fields), 11),
                                         _mm256_slli_epi16(_mm512_extracti64x4_epi64(fields, 1), 5)),
                         low);
-    _mm256_mask_storeu_epi16(dst + 2 * x, static_cast<__mmask16>((1u << n) - 1), w);
+    if (n == 16)
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst + 2 * x), w);
+    else
+      _mm256_mask_storeu_epi16(dst + 2 * x, static_cast<__mmask16>((1u << n) - 1), w);
   }
 }
 
@@ -325,26 +340,37 @@ COLOURCONV_AVX512 void u8_to_f32_avx512(const std::byte* src, std::byte* dst, st
                                         const KernelParams& p) noexcept {
   const std::size_t n = width * p.source_byte[0];
   const __m512 scale = _mm512_set1_ps(255.0f);
-  for (std::size_t i = 0; i < n; i += 16) {
-    const std::size_t k = n - i < 16 ? n - i : 16;
-    const __mmask16 m = static_cast<__mmask16>((1u << k) - 1);
+  std::size_t i = 0;
+  for (; i + 16 <= n; i += 16) {
+    const __m512i v =
+        _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(src + i)));
+    _mm512_storeu_ps(dst + 4 * i, _mm512_div_ps(_mm512_cvtepi32_ps(v), scale));
+  }
+  if (i < n) {
+    const __mmask16 m = static_cast<__mmask16>((1u << (n - i)) - 1);
     const __m512i v = _mm512_cvtepu8_epi32(_mm_maskz_loadu_epi8(m, src + i));
     _mm512_mask_storeu_ps(dst + 4 * i, m, _mm512_div_ps(_mm512_cvtepi32_ps(v), scale));
   }
 }
 
+// float_to_code for 8 bits on 16 lanes.
+COLOURCONV_AVX512 inline __m512i float_codes_avx512(__m512 f) noexcept {
+  const __m512 x = _mm512_min_ps(_mm512_max_ps(f, _mm512_setzero_ps()), _mm512_set1_ps(1.0f));
+  return _mm512_cvttps_epi32(
+      _mm512_add_ps(_mm512_mul_ps(x, _mm512_set1_ps(255.0f)), _mm512_set1_ps(0.5f)));
+}
+
 COLOURCONV_AVX512 void f32_to_u8_avx512(const std::byte* src, std::byte* dst, std::size_t width,
                                         const KernelParams& p) noexcept {
   const std::size_t n = width * p.source_byte[0];
-  const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f),
-               scale = _mm512_set1_ps(255.0f), half = _mm512_set1_ps(0.5f);
-  for (std::size_t i = 0; i < n; i += 16) {
-    const std::size_t k = n - i < 16 ? n - i : 16;
-    const __mmask16 m = static_cast<__mmask16>((1u << k) - 1);
-    const __m512 f = _mm512_maskz_loadu_ps(m, src + 4 * i);
-    const __m512 x = _mm512_min_ps(_mm512_max_ps(f, zero), one);
-    const __m512i c = _mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(x, scale), half));
-    _mm512_mask_cvtepi32_storeu_epi8(dst + i, m, c);
+  std::size_t i = 0;
+  for (; i + 16 <= n; i += 16)
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + i),
+                     _mm512_cvtepi32_epi8(float_codes_avx512(_mm512_loadu_ps(src + 4 * i))));
+  if (i < n) {
+    const __mmask16 m = static_cast<__mmask16>((1u << (n - i)) - 1);
+    _mm512_mask_cvtepi32_storeu_epi8(dst + i, m,
+                                     float_codes_avx512(_mm512_maskz_loadu_ps(m, src + 4 * i)));
   }
 }
 
