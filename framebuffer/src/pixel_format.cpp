@@ -118,6 +118,70 @@ Result<PixelFormat> pixel_format_by_name(std::string_view name) {
                " (or an alias such as drm:ARGB8888; `colourconv list formats` lists them)"};
 }
 
+namespace {
+std::string_view channel_letter(Channel c) {
+  switch (c) {
+    case Channel::R:
+      return "R";
+    case Channel::G:
+      return "G";
+    case Channel::B:
+      return "B";
+    case Channel::A:
+      return "A";
+    case Channel::X:
+      return "X";
+    case Channel::Grey:
+      return "Y";
+    case Channel::Index:
+      return "I";
+  }
+  return "?";
+}
+}  // namespace
+
+std::string_view alpha_kind_name(AlphaKind alpha) noexcept {
+  switch (alpha) {
+    case AlphaKind::None:
+      return "none";
+    case AlphaKind::Straight:
+      return "straight";
+    case AlphaKind::Premultiplied:
+      return "premultiplied";
+  }
+  return "none";
+}
+
+std::string describe_layout(const PixelFormat& f) {
+  std::string s;
+  switch (f.packing) {
+    case Packing::SubByte:
+      return std::to_string(f.bits_per_pixel) + "-bit " +
+             std::string(channel_letter(f.fields[0].channel)) + ", " +
+             std::to_string(8 / f.bits_per_pixel) + " pixels a byte, leftmost in the high bits";
+    case Packing::Word:
+      s = std::to_string(f.bits_per_pixel) + "-bit little-endian word";
+      for (std::size_t i = 0; i < f.channel_count; ++i) {
+        const ChannelField& c = f.fields[i];
+        s += " " + std::string(channel_letter(c.channel)) + " " +
+             std::to_string(c.shift + c.bits - 1);
+        if (c.bits > 1) s += "-" + std::to_string(c.shift);
+      }
+      return s;
+    case Packing::Bytes: {
+      const int bits = f.fields[0].bits;
+      s = bits == 8                       ? "bytes"
+          : f.sample == SampleType::Half  ? "half floats (little-endian)"
+          : f.sample == SampleType::Float ? "floats (little-endian)"
+                                          : "16-bit little-endian samples";
+      for (std::size_t i = 0; i < f.channel_count; ++i)
+        s += " " + std::string(channel_letter(f.fields[i].channel));
+      return s;
+    }
+  }
+  return s;
+}
+
 std::size_t row_bytes(const PixelFormat& format, std::size_t width) noexcept {
   constexpr std::size_t kMax = std::numeric_limits<std::size_t>::max();
   if (width > (kMax - 7) / format.bits_per_pixel) return 0;

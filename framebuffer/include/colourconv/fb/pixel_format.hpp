@@ -187,6 +187,12 @@ struct FormatAlias {
 };
 std::span<const FormatAlias> pixel_format_aliases() noexcept;
 
+// The layout in words, as docs/pixel-formats.md tabulates it: "bytes R G B A",
+// "16-bit word R 15-11 G 10-5 B 4-0", "4 bits, leftmost pixel high", with the
+// sample type for 16- and 32-bit samples.
+std::string describe_layout(const PixelFormat& format);
+std::string_view alpha_kind_name(AlphaKind alpha) noexcept;
+
 // Bytes of one row of `width` pixels (sub-byte rows rounded up to whole
 // bytes); 0 when the size does not fit in std::size_t.
 std::size_t row_bytes(const PixelFormat& format, std::size_t width) noexcept;
