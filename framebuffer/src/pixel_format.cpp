@@ -152,32 +152,44 @@ std::string_view alpha_kind_name(AlphaKind alpha) noexcept {
   return "none";
 }
 
+// Built with += rather than chains of operator+: g++ 12 at -O3 reports a
+// false -Wrestrict inside such chains (GCC bug 105329).
 std::string describe_layout(const PixelFormat& f) {
   std::string s;
   switch (f.packing) {
     case Packing::SubByte:
-      return std::to_string(f.bits_per_pixel) + "-bit " +
-             std::string(channel_letter(f.fields[0].channel)) + ", " +
-             std::to_string(8 / f.bits_per_pixel) + " pixels a byte, leftmost in the high bits";
+      s += std::to_string(f.bits_per_pixel);
+      s += "-bit ";
+      s += channel_letter(f.fields[0].channel);
+      s += ", ";
+      s += std::to_string(8 / f.bits_per_pixel);
+      s += " pixels a byte, leftmost in the high bits";
+      return s;
     case Packing::Word:
-      s = std::to_string(f.bits_per_pixel) + "-bit little-endian word";
+      s += std::to_string(f.bits_per_pixel);
+      s += "-bit little-endian word";
       for (std::size_t i = 0; i < f.channel_count; ++i) {
         const ChannelField& c = f.fields[i];
-        s += " " + std::string(channel_letter(c.channel)) + " " +
-             std::to_string(c.shift + c.bits - 1);
-        if (c.bits > 1) s += "-" + std::to_string(c.shift);
+        s += ' ';
+        s += channel_letter(c.channel);
+        s += ' ';
+        s += std::to_string(c.shift + c.bits - 1);
+        if (c.bits > 1) {
+          s += '-';
+          s += std::to_string(c.shift);
+        }
       }
       return s;
-    case Packing::Bytes: {
-      const int bits = f.fields[0].bits;
-      s = bits == 8                       ? "bytes"
-          : f.sample == SampleType::Half  ? "half floats (little-endian)"
-          : f.sample == SampleType::Float ? "floats (little-endian)"
-                                          : "16-bit little-endian samples";
-      for (std::size_t i = 0; i < f.channel_count; ++i)
-        s += " " + std::string(channel_letter(f.fields[i].channel));
+    case Packing::Bytes:
+      s += f.fields[0].bits == 8           ? "bytes"
+           : f.sample == SampleType::Half  ? "half floats (little-endian)"
+           : f.sample == SampleType::Float ? "floats (little-endian)"
+                                           : "16-bit little-endian samples";
+      for (std::size_t i = 0; i < f.channel_count; ++i) {
+        s += ' ';
+        s += channel_letter(f.fields[i].channel);
+      }
       return s;
-    }
   }
   return s;
 }
