@@ -62,6 +62,8 @@ std::string json_key(const ColourSpace& s) {
       return "hex";
     case SpaceKind::RGB:
       return s.name == "srgb" ? "sRGB" : s.name;
+    case SpaceKind::HLG:
+      return s.name;
   }
   return s.name;
 }
@@ -263,7 +265,11 @@ Command convert_command() {
             "Spaces: xyz, xyy, lab, luv, lch, lchuv, oklab, oklch, hsv, hls, cmy, cmyk, hex, "
             "and RGB spaces (srgb, srgb-linear, display-p3, adobe-rgb, rec709, rec2020, "
             "prophoto, cie-rgb, ntsc1953, each also NAME-linear, or "
-            "rgb:xr,yr,xg,yg,xb,yb,WHITE[,TRANSFER]). Values are read from the arguments, or "
+            "rgb:xr,yr,xg,yg,xb,yb,WHITE[,TRANSFER]), and rec2100-hlg: an HLG signal through "
+            "the BT.2100 HLG EOTF (inverse OETF, then the OOTF) of a 1000 cd/m2 display, or "
+            "rec2100-hlg:LW[,LB] for peak LW and black LB in cd/m2, as display light relative "
+            "to the peak (Y = 1; the transfer function hlg alone is the OETF, without the "
+            "OOTF). Values are read from the arguments, or "
             "one colour a line (comma or space separated) from standard input. XYZ has Y = 1 "
             "for the white; RGB, CMY(K), S, V, L are 0-1; hue in degrees; hex is #rrggbb "
             "(the # may be left out, which a shell would take for a comment). Out-of-gamut "

@@ -168,4 +168,66 @@ inline constexpr double kOCIOPQLinear = 1e-5;
 // float node rounding (≤ 6e-8 for codes ≤ 1).
 inline constexpr double kOCIOPQEncoded = 2e-7;
 
+// Our Transform (transform.hpp) against lcms2 (tests/crosscheck/lcms2_test.cpp): our side's
+// budgets as transform.hpp documents them; lcms2's side is the kLcms2* above, and each check
+// allows the sum of the two.
+// Integer outputs are rounded to the nearest code (transform.hpp): ½ code.
+inline constexpr double kTransformRoundingCodes = 0.5;
+// uint8 output: the nearest code to the encoding of a linear value that the 16-bit index of the
+// encoding table has moved by ≤ 1/65535 (transform.hpp; rounding the index moves it by ½/65535,
+// the float decode and 3×3 product add a few 2⁻²⁴, well inside the other half).
+inline constexpr double kTransform8Linear = 1.0 / 65535;
+// uint16 output: within 1 code of round(65535·v) (transform.hpp), so the code stands for
+// 65535·v ± (1 + kTransformRoundingCodes), with no linear error beside it.
+inline constexpr double kTransform16Codes = 1;
+// float output: within kFloatPipeline (2e-6) of the double path in encoded units
+// (transform.hpp), in linear light times the steepest decode over 0–1 of the targets checked:
+// γ 2.4 at 1 (BT.1886, our rec2020; Adobe RGB's 563/256 is less).
+inline constexpr double kTransformFloatLinear = 2.4 * kFloatPipeline;
+// float XYZ: kFloatPipeline, absolute (XYZ is linear; transform.hpp).
+inline constexpr double kTransformFloatXYZ = kFloatPipeline;
+// float Lab: kFloatPipeline of its 0–100 scale per component (transform.hpp), 2e-4 each, so
+// ΔE*ab ≤ √3 · 2e-4 (√3 rounded up).
+inline constexpr double kTransformFloatLabDeltaE = 1.7321 * 100 * kFloatPipeline;
+
+}  // namespace colourconv::test
+
+namespace colourconv::test {
+
+// colour-science's test_itur_bt_2100.py quotes its double results in full
+// (15–17 significant digits); the same BT.2100 HLG formulas evaluated in
+// another order differ by a few ulps of each pow and log: 1e-12 relative.
+inline constexpr double kQuotedDoubleRelative = 1e-12;
+
+}  // namespace colourconv::test
+
+namespace colourconv::test {
+
+// OpenColorIO 2.1's Rec.2100-HLG-1000nit display against our rec2100-hlg
+// (tests/crosscheck/ocio_test.cpp), in linear display light relative to the
+// largest component. Its float path has the XYZ → RGB matrix and scales of
+// the other displays (kOCIOFloat32Linear) and, in place of one curve, two
+// stages: the surround's float luminance and powf gain, which rescales all
+// three components, and the OETF as a LUT of float nodes interpolated between
+// half-float inputs (2⁻¹⁰ apart, relative), whose signal error is relative
+// too (≤ about 1e-7) and grows by 2γ = 2.4 when decoded: twice the one-stage
+// budget. Measured with OCIO 2.1.2: 6.0e-7 in every optimisation mode.
+inline constexpr double kOCIOHLGLinear = 2 * kOCIOFloat32Linear;
+
+}  // namespace colourconv::test
+
+namespace colourconv::test {
+
+// The CMY/CMYK formulas of the compiled path in float (transform.hpp) against
+// models/cmyk.hpp in double on the same encoded RGB: a float sample (rounded
+// to 2⁻²⁴ relative), then w − R, 1/w and one product, or the ramp's product
+// and sum, each 2⁻²⁴ relative on values ≤ 1. Written as 1 − R/w the result
+// depends on ratios, so float's relative precision carries through dark
+// colours where 1 − K is small: a few 6e-8.
+inline constexpr double kFloatCMYK = 5e-7;
+// RGB → CMYK → RGB in 8 bits (all 256³ colours): each ink is rounded to the
+// nearest code (½ code), and decoding scales C' by 1 − K ≤ 1 and adds the
+// rounding of K: the decoded code lands within 1 of the original.
+inline constexpr long kCMYKRoundTrip8Codes = 1;
+
 }  // namespace colourconv::test

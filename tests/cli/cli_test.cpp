@@ -373,6 +373,29 @@ TEST_F(Cli, ConvertJsonFlagsOutOfGamut) {
   EXPECT_FALSE(nlohmann::json::parse(in.out)["out_of_gamut"].get<bool>());
 }
 
+// rec2100-hlg: the HLG EOTF of a 1000 cd/m² display, relative to the peak.
+// colour-science's eotf_BT2100_HLG_2((0.25, 0.50, 0.75)) is (12.49759413,
+// 49.99037650, 158.94693786) cd/m² (test_itur_bt_2100.py); printed with 10
+// decimals of the peak, each is good to 5e-8 cd/m² beside its 8 quoted ones.
+TEST_F(Cli, ConvertRec2100HLGDecodesThroughTheEOTF) {
+  const Outcome r =
+      run({"convert", "rec2100-hlg", "rec2020-linear", "0.25", "0.5", "0.75", "--precision", "10"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream values(r.out);
+  const double expected[3] = {12.49759413, 49.99037650, 158.94693786};
+  for (double e : expected) {
+    double v = 0;
+    values >> v;
+    EXPECT_NEAR(1000 * v, e, 1e-8 + 0.5e-10 * 1000);
+  }
+  // BT.2020 red at full drive needs a signal above 1: flagged, under its name.
+  const Outcome red = run({"convert", "rec2020-linear", "rec2100-hlg", "1", "0", "0", "--json"});
+  ASSERT_EQ(red.status, 0) << red.err;
+  const auto j = nlohmann::json::parse(red.out);
+  EXPECT_GT(j["rec2100-hlg"][0].get<double>(), 1);
+  EXPECT_TRUE(j["out_of_gamut"].get<bool>());
+}
+
 TEST_F(Cli, ConvertToCMYKWithInkLimit) {
   const Outcome r =
       run({"convert", "srgb", "cmyk", "0", "0", "0.5", "--ink-limit", "250", "--json"});
@@ -614,6 +637,10 @@ INSTANTIATE_TEST_SUITE_P(
                  "",
                  {"convert", "srgb", "lab", "1", "1"},
                  "2 values given; srgb takes 3"},
+        BadInput{"HLGDisplayPeakNotPositive",
+                 "",
+                 {"convert", "rec2100-hlg:0", "xyz", "1", "1", "1"},
+                 "FROM: colour space 'rec2100-hlg:0': HLG display peak"},
         BadInput{"ValueNotANumber",
                  "",
                  {"convert", "srgb", "lab", "1", "x", "1"},

@@ -31,8 +31,16 @@
 // for a pure gamma. For integer outputs the code c stands for the interval
 // (c ± rounding)/max, and the test is that our linear value is within δ of
 // the decoded interval. The plain encoded differences (against our double
-// result rounded to the nearest code, as the integer Transform being written
-// will store it) are printed beside them.
+// result rounded to the nearest code) are printed beside them.
+//
+// Our pixel pipeline, Transform (colour/conversion/transform.hpp: float
+// arithmetic, tables for integer samples), is compared with lcms2 in the same
+// metrics: for integer outputs both codes stand for linear-light intervals,
+// each widened by its own side's rounding, and the two intervals must lie
+// within the sum of the two sides' linear errors; for float outputs the two
+// decoded values within that sum. Our side's budgets are the ones
+// transform.hpp documents (tests/tolerances.hpp, kTransform*), lcms2's the
+// kLcms2* above. Also printed: how many colours the two give identically.
 #include <lcms2.h>
 
 #include <gtest/gtest.h>
@@ -41,11 +49,13 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "colourconv/conversion/colour_space.hpp"
+#include "colourconv/conversion/transform.hpp"
 #include "colourconv/models/lab.hpp"
 #include "crosscheck/samples.hpp"
 #include "tolerances.hpp"
@@ -63,7 +73,7 @@ using Profile = std::unique_ptr<void, ProfileCloser>;
 struct TransformDeleter {
   void operator()(void* t) const noexcept { cmsDeleteTransform(t); }
 };
-using Transform = std::unique_ptr<void, TransformDeleter>;
+using CmsTransform = std::unique_ptr<void, TransformDeleter>;  // Transform is ours
 
 Profile rgb_profile(const RgbSpace& s, cmsToneCurve* curve) {
   const cmsCIExyY white{s.white.x, s.white.y, 1};
@@ -86,10 +96,10 @@ Target target(const std::string& name) {
   return {name, rgb_profile(s, cmsBuildGamma(nullptr, 2.4))};  // rec2020: BT.1886
 }
 
-Transform transform(const Profile& from, cmsUInt32Number from_format, const Profile& to,
-                    cmsUInt32Number to_format, cmsUInt32Number flags) {
-  return Transform(cmsCreateTransform(from.get(), from_format, to.get(), to_format,
-                                      INTENT_RELATIVE_COLORIMETRIC, flags));
+CmsTransform transform(const Profile& from, cmsUInt32Number from_format, const Profile& to,
+                       cmsUInt32Number to_format, cmsUInt32Number flags) {
+  return CmsTransform(cmsCreateTransform(from.get(), from_format, to.get(), to_format,
+                                         INTENT_RELATIVE_COLORIMETRIC, flags));
 }
 
 // The ICC PCS white as lcms2 holds it, as the xy our Conversion takes.
@@ -110,20 +120,47 @@ Conversion plan(const std::string& from, const std::string& to,
   return Conversion::make(test::space(from), test::space(to), options).value();
 }
 
+// Our pixel pipeline for the same pair and options.
+Transform pixels(const std::string& from, const std::string& to,
+                 const ConversionOptions& options = {}) {
+  return Transform::make(test::space(from), test::space(to), options).value();
+}
+
 double max_abs_difference(const Triple& a, const Triple& b) {
   return std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])});
+}
+
+// The linear-light interval an integer code c of `max_code` stands for,
+// widened by `rounding` codes. Integer outputs are clipped to 0–max_code (by
+// lcms2 and by our Transform), so the end codes also stand for everything
+// beyond them.
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+struct LinearInterval {
+  double lo, hi;
+};
+LinearInterval code_interval(const TransferFunction& tf, double c, double max_code,
+                             double rounding) {
+  return {c == 0 ? -kInfinity : tf.decode((c - rounding) / max_code),
+          c == max_code ? kInfinity : tf.decode((c + rounding) / max_code)};
 }
 
 // How far (in linear light) our linear value L lies outside the interval an
 // integer code c of `max_code` stands for, widened by `rounding` codes.
 double linear_distance_to_code(const TransferFunction& tf, double L, double c, double max_code,
                                double rounding) {
-  const double lo = tf.decode((c - rounding) / max_code);
-  const double hi = tf.decode((c + rounding) / max_code);
-  // lcms2 clips its integer outputs to 0–max_code.
-  if (c == 0 && L < lo) return 0;
-  if (c == max_code && L > hi) return 0;
-  return std::max({0.0, lo - L, L - hi});
+  const LinearInterval i = code_interval(tf, c, max_code, rounding);
+  return std::max({0.0, i.lo - L, L - i.hi});
+}
+
+// How far apart (in linear light) the intervals of two codes lie, each
+// widened by its own side's rounding; 0 where they overlap. If each side's
+// code is its rounding of a linear value within δ of the exact one, this is
+// at most the sum of the two δ.
+double linear_distance_between_codes(const TransferFunction& tf, double a, double a_rounding,
+                                     double b, double b_rounding, double max_code) {
+  const LinearInterval i = code_interval(tf, a, max_code, a_rounding),
+                       j = code_interval(tf, b, max_code, b_rounding);
+  return std::max({0.0, i.lo - j.hi, j.lo - i.hi});
 }
 
 TEST(Lcms2, UsesTheICCD50) {
@@ -139,7 +176,7 @@ TEST(Lcms2, UsesTheICCD50) {
 TEST(Lcms2, SRGBToXYZD50Float) {
   const std::vector<Triple> colours = test::seeded_float_colours(100000, 2024);
   Profile srgb(cmsCreate_sRGBProfile()), xyz(cmsCreateXYZProfile());
-  const Transform t = transform(srgb, TYPE_RGB_FLT, xyz, TYPE_XYZ_DBL, 0);
+  const CmsTransform t = transform(srgb, TYPE_RGB_FLT, xyz, TYPE_XYZ_DBL, 0);
   ASSERT_TRUE(t);
   std::vector<float> in;
   for (const Triple& c : colours) in.insert(in.end(), {float(c[0]), float(c[1]), float(c[2])});
@@ -153,6 +190,23 @@ TEST(Lcms2, SRGBToXYZD50Float) {
                  colours[i]);
   worst.print("lcms2 sRGB -> XYZ D50, float", "XYZ (Y_W = 1)");
   EXPECT_LE(worst.error, test::kLcms2Float32Linear);
+
+  // Our float pixel pipeline: each side within its budget of the exact XYZ.
+  std::vector<float> pipeline(in.size());
+  pixels("srgb", "xyz", at_lcms2_D50()).apply(std::span<const float>(in), pipeline);
+  Worst transform_error;
+  std::size_t identical = 0;
+  for (std::size_t i = 0; i < colours.size(); ++i) {
+    const float* p = &pipeline[3 * i];
+    transform_error.update(max_abs_difference({p[0], p[1], p[2]}, {out[i].X, out[i].Y, out[i].Z}),
+                           colours[i]);
+    // lcms2's double output holds a float stage's value: compare as floats.
+    identical += p[0] == float(out[i].X) && p[1] == float(out[i].Y) && p[2] == float(out[i].Z);
+  }
+  transform_error.print("lcms2 sRGB -> XYZ D50, float, vs our Transform", "XYZ (Y_W = 1)");
+  std::printf("[crosscheck] %-58s %zu of %zu colours equal as floats\n",
+              "lcms2 sRGB -> XYZ D50, float, vs our Transform", identical, colours.size());
+  EXPECT_LE(transform_error.error, test::kTransformFloatXYZ + test::kLcms2Float32Linear);
 }
 
 // sRGB → CIELAB relative to D50, float in, double out. Two views: lcms2's Lab
@@ -161,7 +215,7 @@ TEST(Lcms2, SRGBToXYZD50Float) {
 TEST(Lcms2, SRGBToLabD50Float) {
   const std::vector<Triple> colours = test::seeded_float_colours(100000, 2025);
   Profile srgb(cmsCreate_sRGBProfile()), lab(cmsCreateLab4Profile(nullptr));
-  const Transform t = transform(srgb, TYPE_RGB_FLT, lab, TYPE_Lab_DBL, 0);
+  const CmsTransform t = transform(srgb, TYPE_RGB_FLT, lab, TYPE_Lab_DBL, 0);
   ASSERT_TRUE(t);
   std::vector<float> in;
   for (const Triple& c : colours) in.insert(in.end(), {float(c[0]), float(c[1]), float(c[2])});
@@ -185,6 +239,23 @@ TEST(Lcms2, SRGBToLabD50Float) {
   in_xyz.print("lcms2 sRGB -> Lab D50, float, taken back to XYZ", "XYZ");
   EXPECT_LE(in_xyz.error, test::kLcms2Float32Linear);
   EXPECT_LE(delta_e.error, test::kLcms2Float32Lab);
+
+  // Our float pixel pipeline, in ΔE*ab: transform.hpp documents its Lab
+  // error in Lab units, so the XYZ view would only restate that bound.
+  std::vector<float> pipeline(in.size());
+  pixels("srgb", "lab", at_lcms2_D50()).apply(std::span<const float>(in), pipeline);
+  Worst transform_delta_e;
+  std::size_t identical = 0;
+  for (std::size_t i = 0; i < colours.size(); ++i) {
+    const float* p = &pipeline[3 * i];
+    transform_delta_e.update(std::hypot(p[0] - out[i].L, p[1] - out[i].a, p[2] - out[i].b),
+                             colours[i]);
+    identical += p[0] == float(out[i].L) && p[1] == float(out[i].a) && p[2] == float(out[i].b);
+  }
+  transform_delta_e.print("lcms2 sRGB -> Lab D50, float, vs our Transform", "dE*ab");
+  std::printf("[crosscheck] %-58s %zu of %zu colours equal as floats\n",
+              "lcms2 sRGB -> Lab D50, float, vs our Transform", identical, colours.size());
+  EXPECT_LE(transform_delta_e.error, test::kTransformFloatLabDeltaE + test::kLcms2Float32Lab);
 }
 
 class Lcms2RGB : public ::testing::TestWithParam<std::string> {};
@@ -195,7 +266,7 @@ TEST_P(Lcms2RGB, Float) {
   const TransferFunction tf = rgb_space_by_name(to.name)->transfer;
   const std::vector<Triple> colours = test::seeded_float_colours(100000, 2026);
   Profile srgb(cmsCreate_sRGBProfile());
-  const Transform t = transform(srgb, TYPE_RGB_FLT, to.profile, TYPE_RGB_FLT, 0);
+  const CmsTransform t = transform(srgb, TYPE_RGB_FLT, to.profile, TYPE_RGB_FLT, 0);
   ASSERT_TRUE(t);
   std::vector<float> in, out(3 * colours.size());
   for (const Triple& c : colours) in.insert(in.end(), {float(c[0]), float(c[1]), float(c[2])});
@@ -217,6 +288,28 @@ TEST_P(Lcms2RGB, Float) {
   in_linear.print("lcms2 sRGB -> " + to.name + ", float, linear light", "");
   in_encoded.print("lcms2 sRGB -> " + to.name + ", float, encoded", "");
   EXPECT_LE(in_linear.error, test::kLcms2Float32Linear);
+
+  // Our float pixel pipeline against lcms2, both decoded by our exact inverse.
+  std::vector<float> pipeline(in.size());
+  pixels("srgb", to.name).apply(std::span<const float>(in), pipeline);
+  Worst transform_linear;
+  std::size_t identical = 0;
+  for (std::size_t i = 0; i < colours.size(); ++i) {
+    double lin = 0;
+    bool same = true;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const float ours = pipeline[3 * i + k], theirs = out[3 * i + k];
+      lin = std::max(lin, std::abs(tf.decode(ours) - tf.decode(theirs)));
+      same = same && ours == theirs;
+    }
+    transform_linear.update(lin, colours[i]);
+    identical += same;
+  }
+  const std::string what = "lcms2 sRGB -> " + to.name + ", float, vs our Transform";
+  transform_linear.print(what + ", linear light", "");
+  std::printf("[crosscheck] %-58s %zu of %zu colours identical\n", what.c_str(), identical,
+              colours.size());
+  EXPECT_LE(transform_linear.error, test::kTransformFloatLinear + test::kLcms2Float32Linear);
 }
 
 // sRGB → target, 8-bit in and out, with the default optimisation (1.14
@@ -227,6 +320,10 @@ TEST_P(Lcms2RGB, EightBit) {
   const auto codes = test::every_8bit_code_on_a_grid();
   Profile srgb(cmsCreate_sRGBProfile());
   const Conversion encoded = plan("srgb", to.name), linear = plan("srgb", to.name + "-linear");
+  std::vector<std::uint8_t> in;
+  for (const auto& c : codes) in.insert(in.end(), c.begin(), c.end());
+  std::vector<std::uint8_t> pipeline(in.size());
+  pixels("srgb", to.name).apply(std::span<const std::uint8_t>(in), pipeline);
 
   struct Mode {
     const char* name;
@@ -235,27 +332,38 @@ TEST_P(Lcms2RGB, EightBit) {
   };
   for (const Mode mode : {Mode{"default (1.14 fixed point)", 0, test::kLcms2Fixed14Linear},
                           Mode{"NOOPTIMIZE", cmsFLAGS_NOOPTIMIZE, test::kLcms2Float32Linear}}) {
-    const Transform t = transform(srgb, TYPE_RGB_8, to.profile, TYPE_RGB_8, mode.flags);
+    const CmsTransform t = transform(srgb, TYPE_RGB_8, to.profile, TYPE_RGB_8, mode.flags);
     ASSERT_TRUE(t);
-    std::vector<std::uint8_t> in, out(3 * codes.size());
-    for (const auto& c : codes) in.insert(in.end(), c.begin(), c.end());
+    std::vector<std::uint8_t> out(3 * codes.size());
     cmsDoTransform(t.get(), in.data(), out.data(), static_cast<cmsUInt32Number>(codes.size()));
 
-    Worst in_linear, in_codes;
-    std::size_t exact = 0;
+    Worst in_linear, in_codes, transform_linear, transform_codes;
+    std::size_t exact = 0, identical = 0;
     for (std::size_t i = 0; i < codes.size(); ++i) {
       const Triple rgb{codes[i][0] / 255.0, codes[i][1] / 255.0, codes[i][2] / 255.0};
       const Triple e = test::apply(encoded, rgb), L = test::apply(linear, rgb);
-      double lin = 0, code = 0;
+      const Triple at{codes[i][0] * 1.0, codes[i][1] * 1.0, codes[i][2] * 1.0};
+      double lin = 0, code = 0, t_lin = 0, t_code = 0;
       for (int k = 0; k < 3; ++k) {
-        const double theirs = out[3 * i + k];
+        const double theirs = out[3 * i + k], mine = pipeline[3 * i + k];
         lin = std::max(
             lin, linear_distance_to_code(tf, L[k], theirs, 255, test::kLcms2Rounding16To8Codes));
         code = std::max(code, std::abs(theirs - test::quantise(e[k], 255)));
+        // Our code stands for its ½-code interval (a linear value within
+        // kTransform8Linear of the exact one, rounded), lcms2's for its
+        // 16 → 8-bit double rounding; the intervals lie within the sum of
+        // the two linear errors.
+        t_lin = std::max(
+            t_lin, linear_distance_between_codes(tf, mine, test::kTransformRoundingCodes, theirs,
+                                                 test::kLcms2Rounding16To8Codes, 255));
+        t_code = std::max(t_code, std::abs(theirs - mine));
       }
       exact += code == 0;
-      in_linear.update(lin, {codes[i][0] * 1.0, codes[i][1] * 1.0, codes[i][2] * 1.0});
-      in_codes.update(code, {codes[i][0] * 1.0, codes[i][1] * 1.0, codes[i][2] * 1.0});
+      identical += t_code == 0;
+      in_linear.update(lin, at);
+      in_codes.update(code, at);
+      transform_linear.update(t_lin, at);
+      transform_codes.update(t_code, at);
     }
     const std::string what = "lcms2 sRGB -> " + to.name + ", 8-bit " + mode.name;
     in_linear.print(what + ", linear light beyond the code", "");
@@ -263,6 +371,13 @@ TEST_P(Lcms2RGB, EightBit) {
     std::printf("[crosscheck] %-58s %zu of %zu colours equal to our rounded result\n", what.c_str(),
                 exact, codes.size());
     EXPECT_LE(in_linear.error, mode.delta) << what;
+
+    const std::string vs = what + ", vs our Transform";
+    transform_linear.print(vs + ", linear light between the codes", "");
+    transform_codes.print(vs + ", codes", "codes");
+    std::printf("[crosscheck] %-58s %zu of %zu colours code-identical\n", vs.c_str(), identical,
+                codes.size());
+    EXPECT_LE(transform_linear.error, test::kTransform8Linear + mode.delta) << vs;
   }
 }
 
@@ -313,36 +428,58 @@ TEST_P(Lcms2RGB, SixteenBit) {
   const auto unit = [](const std::array<std::uint16_t, 3>& c) {
     return Triple{c[0] / 65535.0, c[1] / 65535.0, c[2] / 65535.0};
   };
+  std::vector<std::uint16_t> pipeline(in.size());
+  const Transform ours = pixels("srgb", to.name);
+  ours.apply(std::span<const std::uint16_t>(in), pipeline);
 
   // NOOPTIMIZE: the float pipeline, quantised once at the end.
   {
-    const Transform t = transform(srgb, TYPE_RGB_16, to.profile, TYPE_RGB_16, cmsFLAGS_NOOPTIMIZE);
+    const CmsTransform t =
+        transform(srgb, TYPE_RGB_16, to.profile, TYPE_RGB_16, cmsFLAGS_NOOPTIMIZE);
     ASSERT_TRUE(t);
     std::vector<std::uint16_t> out(in.size());
     cmsDoTransform(t.get(), in.data(), out.data(), static_cast<cmsUInt32Number>(codes.size()));
-    Worst in_linear, in_codes;
+    Worst in_linear, in_codes, transform_linear, transform_codes;
+    std::size_t identical = 0;
     for (std::size_t i = 0; i < codes.size(); ++i) {
       const Triple e = test::apply(encoded, unit(codes[i])),
                    L = test::apply(linear, unit(codes[i]));
-      double lin = 0, code = 0;
+      double lin = 0, code = 0, t_lin = 0, t_code = 0;
       for (int k = 0; k < 3; ++k) {
-        const double theirs = out[3 * i + k];
+        const double theirs = out[3 * i + k], mine = pipeline[3 * i + k];
         lin = std::max(
             lin, linear_distance_to_code(tf, L[k], theirs, 65535, test::kLcms2Rounding16Codes));
         code = std::max(code, std::abs(theirs - test::quantise(e[k], 65535)));
+        // Our code stands for 65535·v ± (1 + ½) (documented within 1 code
+        // of the nearest), lcms2's for its float result ± its rounding.
+        t_lin =
+            std::max(t_lin, linear_distance_between_codes(
+                                tf, mine, test::kTransform16Codes + test::kTransformRoundingCodes,
+                                theirs, test::kLcms2Rounding16Codes, 65535));
+        t_code = std::max(t_code, std::abs(theirs - mine));
       }
+      identical += t_code == 0;
       in_linear.update(lin, as_triple(codes[i]));
       in_codes.update(code, as_triple(codes[i]));
+      transform_linear.update(t_lin, as_triple(codes[i]));
+      transform_codes.update(t_code, as_triple(codes[i]));
     }
     const std::string what = "lcms2 sRGB -> " + to.name + ", 16-bit NOOPTIMIZE";
     in_linear.print(what + ", linear light beyond the code", "");
     in_codes.print(what + ", codes", "codes");
     EXPECT_LE(in_linear.error, test::kLcms2Float32Linear) << what;
+
+    const std::string vs = what + ", vs our Transform";
+    transform_linear.print(vs + ", linear light between the codes", "");
+    transform_codes.print(vs + ", codes", "codes");
+    std::printf("[crosscheck] %-58s %zu of %zu colours code-identical\n", vs.c_str(), identical,
+                codes.size());
+    EXPECT_LE(transform_linear.error, test::kLcms2Float32Linear) << vs;
   }
 
   // Default: the 33³ CLUT.
   {
-    const Transform t = transform(srgb, TYPE_RGB_16, to.profile, TYPE_RGB_16, 0);
+    const CmsTransform t = transform(srgb, TYPE_RGB_16, to.profile, TYPE_RGB_16, 0);
     ASSERT_TRUE(t);
     std::vector<std::uint16_t> out(in.size());
     cmsDoTransform(t.get(), in.data(), out.data(), static_cast<cmsUInt32Number>(codes.size()));
@@ -374,6 +511,54 @@ TEST_P(Lcms2RGB, SixteenBit) {
     against_model.print(what + " vs our nodes interpolated", "codes");
     against_exact.print(what + " vs our exact result", "codes");
     EXPECT_LE(against_model.error, test::kLcms2Clut16Codes) << what;
+
+    // Our Transform: no error budget of lcms2's interpolation between nodes
+    // in linear light is known here (above: over a thousand codes near black
+    // from our exact result), so the direct comparison is printed, and the
+    // assertion is on the CLUT model with nodes made by our Transform at the
+    // node codes. Those nodes are within kTransform16Codes of the rounded
+    // exact ones, and tetrahedral weights are non-negative and sum to 1, so
+    // the model moves by at most that much.
+    std::vector<std::uint16_t> node_codes;
+    node_codes.reserve(3 * nodes.size());
+    for (int r = 0; r < n; ++r)
+      for (int g = 0; g < n; ++g)
+        for (int b = 0; b < n; ++b)
+          for (const int c : {r, g, b})
+            node_codes.push_back(static_cast<std::uint16_t>(node(c) * 65535 + 0.5));
+    std::vector<std::uint16_t> node_values(node_codes.size());
+    ours.apply(std::span<const std::uint16_t>(node_codes), node_values);
+    std::vector<Triple> our_nodes;
+    our_nodes.reserve(nodes.size());
+    for (std::size_t j = 0; j < nodes.size(); ++j)
+      our_nodes.push_back(
+          {node_values[3 * j] * 1.0, node_values[3 * j + 1] * 1.0, node_values[3 * j + 2] * 1.0});
+    Worst against_our_model, transform_linear, transform_codes;
+    std::size_t identical = 0;
+    for (std::size_t i = 0; i < codes.size(); ++i) {
+      double model = 0, t_lin = 0, t_code = 0;
+      for (int k = 0; k < 3; ++k) {
+        const double theirs = out[3 * i + k], mine = pipeline[3 * i + k];
+        model = std::max(
+            model, std::abs(theirs - our_clut_prediction(our_nodes, n, as_triple(codes[i]), k)));
+        t_lin =
+            std::max(t_lin, linear_distance_between_codes(
+                                tf, mine, test::kTransform16Codes + test::kTransformRoundingCodes,
+                                theirs, test::kLcms2Rounding16Codes, 65535));
+        t_code = std::max(t_code, std::abs(theirs - mine));
+      }
+      identical += t_code == 0;
+      against_our_model.update(model, as_triple(codes[i]));
+      transform_linear.update(t_lin, as_triple(codes[i]));
+      transform_codes.update(t_code, as_triple(codes[i]));
+    }
+    const std::string vs = what + ", vs our Transform";
+    against_our_model.print(vs + "'s nodes interpolated", "codes");
+    transform_linear.print(vs + ", linear light between the codes", "");
+    transform_codes.print(vs + ", codes", "codes");
+    std::printf("[crosscheck] %-58s %zu of %zu colours code-identical\n", vs.c_str(), identical,
+                codes.size());
+    EXPECT_LE(against_our_model.error, test::kLcms2Clut16Codes + test::kTransform16Codes) << vs;
   }
 }
 

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "colourconv/conversion/colour_space.hpp"
+#include "colourconv/models/hlg.hpp"
 #include "colourconv/models/transfer.hpp"
 #include "crosscheck/samples.hpp"
 #include "tolerances.hpp"
@@ -296,6 +297,70 @@ TEST(OCIO, LinearToST2084) {
     const std::string what = std::string("OCIO \"CURVE - LINEAR_to_ST-2084\" ") + r.name;
     worst.print(what + ", code value", "");
     EXPECT_LE(worst.error, test::kOCIOPQEncoded) << what;
+  }
+}
+
+// Rec.2100 HLG on a 1000 cd/m² display, against our rec2100-hlg (the HLG
+// EOTF of models/hlg.hpp, display light relative to the peak). OCIO 2.1's
+// built-in (Displays.cpp, CIE_XYZ_D65_to_REC2100_HLG_1000nit) takes XYZ in
+// nits/100 to BT.2020, scales by 100 and by 3^γ / L_W, applies the inverse
+// OOTF as its REC2100_SURROUND fixed function with exponent 1/γ − 1 of the
+// luminance, and then the HLG OETF for scene light 0–3, as a half-domain
+// LUT clamped to 0–1. Our XYZ 1.0 is the peak, 1000 cd/m² = OCIO's 10.
+// OCIO's surround clamps its luminance below at 1e-4 (of 3^γ at the peak):
+// for colours whose relative display luminance is under 1e-4 / 3^γ = 2.7e-5
+// it applies another gain, by design; they are left out of the bound and
+// their largest difference is printed.
+// Inputs: 10⁵ seeded signals (and the cube's corners) taken to XYZ by our
+// Conversion, so in gamut (OCIO clamps negatives and signals above 1).
+// Metric: OCIO's signal decoded by our EOTF against our display light, in
+// linear light relative to the largest component (as the displays above);
+// the plain signal difference is printed beside it: it is large (2.4e-4)
+// only for components near 0, where √(3E) has an unbounded slope and a float
+// rounding of 1e-8 in a near-zero component's light is 1e-4 of signal.
+TEST(OCIO, XYZToRec2100HLG1000nit) {
+  const ColourSpace hlg = test::space("rec2100-hlg");
+  const Conversion to_xyz = Conversion::make(hlg, test::space("xyz")).value();
+  const Conversion encoded = Conversion::make(test::space("xyz"), hlg).value();
+  const Conversion to_linear =
+      Conversion::make(test::space("xyz"), test::space("rec2020-linear")).value();
+  constexpr double kOCIOScale = 10;  // OCIO's XYZ per unit of ours
+  const double gamma = HLG_gamma(hlg.hlg);
+  const double min_luminance = 1e-4 / std::pow(3.0, gamma);  // relative display luminance
+  std::vector<Triple> ours_in, ocio_in;
+  for (const Triple& signal : test::seeded_float_colours(100000, 2035)) {
+    const Triple x = test::apply(to_xyz, signal);
+    const Triple o{double(float(x[0] * kOCIOScale)), double(float(x[1] * kOCIOScale)),
+                   double(float(x[2] * kOCIOScale))};
+    ocio_in.push_back(o);
+    ours_in.push_back({o[0] / kOCIOScale, o[1] / kOCIOScale, o[2] / kOCIOScale});
+  }
+  const OCIO::ConstProcessorRcPtr p = builtin("DISPLAY - CIE-XYZ-D65_to_REC.2100-HLG-1000nit");
+  for (const ProcessorMode& r : kModes) {
+    const std::vector<float> out = run(p, r, ocio_in);
+    Worst in_linear, in_signal, below_minimum;
+    for (std::size_t i = 0; i < ours_in.size(); ++i) {
+      const Triple e = test::apply(encoded, ours_in[i]), L = test::apply(to_linear, ours_in[i]);
+      const RGB theirs = HLG_EOTF({out[3 * i], out[3 * i + 1], out[3 * i + 2]}, hlg.hlg);
+      const double F[3] = {theirs.R / hlg.hlg.L_W, theirs.G / hlg.hlg.L_W, theirs.B / hlg.hlg.L_W};
+      const double scale = std::max({std::abs(L[0]), std::abs(L[1]), std::abs(L[2]), 1e-300});
+      double lin = 0, sig = 0;
+      for (int k = 0; k < 3; ++k) {
+        lin = std::max(lin, std::abs(F[k] - L[k]) / scale);
+        sig = std::max(sig, std::abs(out[3 * i + k] - e[k]));
+      }
+      if (ours_in[i][1] < min_luminance) {
+        below_minimum.update(lin, ours_in[i]);
+        continue;
+      }
+      in_linear.update(lin, ours_in[i]);
+      in_signal.update(sig, ours_in[i]);
+    }
+    const std::string what = std::string("OCIO Rec.2100-HLG-1000nit ") + r.name;
+    in_linear.print(what + ", linear rel.", "");
+    in_signal.print(what + ", signal", "");
+    below_minimum.print(what + ", Y < 2.7e-5, linear rel.", "");
+    EXPECT_LE(in_linear.error, test::kOCIOHLGLinear) << what;
   }
 }
 

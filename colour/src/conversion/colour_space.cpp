@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string_view>
 
 #include <fmt/format.h>
 
 #include "colourconv/colorimetry/white_point.hpp"
+#include "colourconv/models/hlg.hpp"
 #include "colourconv/models/hsv.hpp"
 #include "colourconv/models/lab.hpp"
 #include "colourconv/models/lch.hpp"
@@ -45,6 +48,46 @@ double hex_code(double v) {
   return hex_byte(v) / 255.0;
 }
 
+// rec2100-hlg: the BT.2100 reference display, or rec2100-hlg:LW[,LB].
+constexpr std::string_view kHLGName = "rec2100-hlg";
+
+Result<ColourSpace> hlg_space(std::string_view name) {
+  const std::string n = detail::lower(name);
+  HLGDisplay display;
+  if (n.size() > kHLGName.size()) {
+    std::string_view params = std::string_view(n).substr(kHLGName.size() + 1);
+    const std::size_t comma = params.find(',');
+    const std::optional<double> L_W = detail::parse_number(params.substr(0, comma));
+    std::optional<double> L_B = 0.0;
+    if (comma != std::string_view::npos) L_B = detail::parse_number(params.substr(comma + 1));
+    if (!L_W || !L_B)
+      return Error{
+          fmt::format("colour space '{}': expected rec2100-hlg:LW or rec2100-hlg:LW,LB "
+                      "(peak and black luminance in cd/m²)",
+                      name)};
+    display = {*L_W, *L_B, std::nullopt};
+  }
+  Result<HLGDisplay> checked = check_HLG_display(display);
+  if (!checked) return Error{fmt::format("colour space '{}': {}", name, checked.error().message)};
+  return ColourSpace{SpaceKind::HLG, n, rgb_space_by_name("rec2020-linear").value(), *checked};
+}
+
+bool is_hlg_name(std::string_view lowered) {
+  return lowered == kHLGName ||
+         (lowered.rfind(kHLGName, 0) == 0 && lowered.size() > kHLGName.size() &&
+          lowered[kHLGName.size()] == ':');
+}
+
+// Signal → display light relative to the peak L_W, and back.
+Vector3 hlg_signal_to_linear(const RGB& signal, const HLGDisplay& d) noexcept {
+  const RGB F = HLG_EOTF(signal, d);
+  return {{F.R / d.L_W, F.G / d.L_W, F.B / d.L_W}};
+}
+
+RGB hlg_linear_to_signal(const Vector3& linear, const HLGDisplay& d) noexcept {
+  return HLG_EOTF_inverse({linear[0] * d.L_W, linear[1] * d.L_W, linear[2] * d.L_W}, d);
+}
+
 }  // namespace
 
 std::size_t ColourSpace::channels() const noexcept {
@@ -59,6 +102,7 @@ bool ColourSpace::over_rgb() const noexcept {
     case SpaceKind::CMY:
     case SpaceKind::CMYK:
     case SpaceKind::hex:
+    case SpaceKind::HLG:
       return true;
     default:
       return false;
@@ -69,19 +113,21 @@ Result<ColourSpace> colour_space_by_name(std::string_view name, const RgbSpace& 
   const std::string n = detail::lower(name);
   for (const Named& k : kNames)
     if (n == k.name) return ColourSpace{k.kind, k.name, rgb};
+  if (is_hlg_name(n)) return hlg_space(name);
   Result<RgbSpace> space = rgb_space_by_name(name);
   if (space) return ColourSpace{SpaceKind::RGB, space->name, *space};
   if (n.rfind("rgb:", 0) == 0) return space.error();  // the custom space's own complaint
   return Error{
       fmt::format("unknown colour space '{}'; expected xyz, xyy, lab, luv, lch, lchuv, "
-                  "oklab, oklch, hsv, hls, cmy, cmyk, hex, an RGB space (colourconv list) "
-                  "or rgb:xr,yr,xg,yg,xb,yb,WHITE[,TRANSFER]",
+                  "oklab, oklch, hsv, hls, cmy, cmyk, hex, rec2100-hlg[:LW[,LB]], an RGB "
+                  "space (colourconv list) or rgb:xr,yr,xg,yg,xb,yb,WHITE[,TRANSFER]",
                   name)};
 }
 
 std::vector<std::string> colour_space_names() {
   std::vector<std::string> names;
   for (const Named& k : kNames) names.emplace_back(k.name);
+  names.emplace_back(kHLGName);
   for (const std::string& s : rgb_space_names()) names.push_back(s);
   return names;
 }
@@ -141,6 +187,8 @@ XYZ Conversion::to_hub(std::span<const double> v) const noexcept {
       return from_OKLab({v[0], v[1], v[2]});
     case SpaceKind::OKLCh:
       return from_OKLab(OKLCh_to_OKLab({v[0], v[1], v[2]}));
+    case SpaceKind::HLG:
+      return to_XYZ(from_rgb_to_hub_ * hlg_signal_to_linear(rgb_of(v), from_.hlg));
     default:
       break;
   }
@@ -226,7 +274,9 @@ ConvertedColour Conversion::from_linear_RGB(const Vector3& linear) const noexcep
   auto set = [&](double a, double b, double d) { out.values = {a, b, d, 0}; };
   out.out_of_gamut = out_of_gamut(linear);
   const TransferFunction& t = to_.rgb.transfer;
-  const RGB encoded{t.encode(linear[0]), t.encode(linear[1]), t.encode(linear[2])};
+  const RGB encoded = to_.kind == SpaceKind::HLG
+                          ? hlg_linear_to_signal(linear, to_.hlg)
+                          : RGB{t.encode(linear[0]), t.encode(linear[1]), t.encode(linear[2])};
   switch (to_.kind) {
     case SpaceKind::HSV: {
       const HSV v = RGB_to_HSV(encoded);
@@ -252,6 +302,14 @@ ConvertedColour Conversion::from_linear_RGB(const Vector3& linear) const noexcep
     }
     case SpaceKind::hex:
       set(hex_code(encoded.R), hex_code(encoded.G), hex_code(encoded.B));
+      out.out_of_gamut = out.out_of_gamut || outside_unit(encoded.R) || outside_unit(encoded.G) ||
+                         outside_unit(encoded.B);
+      break;
+    case SpaceKind::HLG:
+      // Display light inside 0–1 may still need scene light above 1 (the
+      // OOTF's gain is below 1 for saturated colours): the signal must be
+      // legal too.
+      set(encoded.R, encoded.G, encoded.B);
       out.out_of_gamut = out.out_of_gamut || outside_unit(encoded.R) || outside_unit(encoded.G) ||
                          outside_unit(encoded.B);
       break;

@@ -12,6 +12,15 @@
 //                            to 4e-8; his XYZ matrix gives b = −1.2e-4)
 //   RGB spaces (srgb, …)     encoded RGB → linear → the space's NPM → XYZ
 //                            relative to its own white → adapted to W
+//   rec2100-hlg              an HLG signal on a BT.2100 reference display
+//                            (models/hlg.hpp): BT.2020 primaries, D65; the
+//                            HLG EOTF (OETF⁻¹ then the OOTF, which is not per
+//                            channel) gives display light in cd/m², divided
+//                            by the peak L_W: linear RGB with the peak white
+//                            at Y = 1, then as an RGB space. L_W = 1000 cd/m²
+//                            and L_B = 0 unless named rec2100-hlg:LW[,LB].
+//                            Only this name applies the OOTF; the transfer
+//                            function "hlg" is the OETF alone.
 //   hsv, hls, cmy, cmyk, hex over encoded RGB of an RGB space (sRGB unless
 //                            options.rgb names another)
 // Chromatic adaptation uses options.adaptation (Bradford by default).
@@ -19,7 +28,11 @@
 // Scales: XYZ with Y_W = 1; L* 0–100; RGB, CMY, CMYK, S, V, L 0–1; hue in
 // degrees; hex "#rrggbb". Out-of-range values are converted, not clipped,
 // and flagged (ConvertedColour::out_of_gamut) when an RGB-based result falls
-// outside 0–1.
+// outside 0–1. For rec2100-hlg both its linear display light and its signal
+// must lie in 0–1: the OOTF maps the signal cube onto only part of the
+// display's cube (BT.2020 red at full drive needs a signal above 1), and a
+// gamut mapping, which works on the linear display light, does not move a
+// colour into that part, so a mapped colour can still be flagged.
 #pragma once
 
 #include <array>
@@ -31,6 +44,7 @@
 #include "colourconv/adaptation/chromatic_adaptation.hpp"
 #include "colourconv/colorimetry/chromaticity.hpp"
 #include "colourconv/models/cmyk.hpp"
+#include "colourconv/models/hlg.hpp"
 #include "colourconv/models/oklab.hpp"
 #include "colourconv/models/rgb_space.hpp"
 #include "colourconv/result.hpp"
@@ -51,13 +65,16 @@ enum class SpaceKind {
   HLS,
   CMY,
   CMYK,
-  hex
+  hex,
+  HLG  // rec2100-hlg: RGB through the HLG EOTF of `hlg`, not a per-channel transfer
 };
 
 struct ColourSpace {
   SpaceKind kind = SpaceKind::XYZ;
   std::string name;
-  RgbSpace rgb;  // for RGB and the spaces over RGB (hsv, hls, cmy, cmyk, hex)
+  RgbSpace rgb;      // for RGB and the spaces over RGB (hsv, hls, cmy, cmyk, hex);
+                     // for HLG the linear display RGB (rec2020-linear)
+  HLGDisplay hlg{};  // HLG only: the display whose EOTF decodes the signal
 
   // Values per colour: 3, or 4 for cmyk. hex is encoded RGB rounded to 8
   // bits (values k/255); parse_hex and format_hex read and write "#rrggbb".
@@ -66,8 +83,9 @@ struct ColourSpace {
 };
 
 // "xyz", "xyy", "lab", "luv", "lch", "lchuv", "oklab", "oklch", "hsv", "hls",
-// "cmy", "cmyk", "hex", or an RGB space (models/rgb_space.hpp); `rgb` is the
-// RGB space under hsv, hls, cmy, cmyk and hex.
+// "cmy", "cmyk", "hex", "rec2100-hlg" (or rec2100-hlg:LW, rec2100-hlg:LW,LB
+// for another display, in cd/m²), or an RGB space (models/rgb_space.hpp);
+// `rgb` is the RGB space under hsv, hls, cmy, cmyk and hex.
 Result<ColourSpace> colour_space_by_name(std::string_view name, const RgbSpace& rgb = sRGB_space());
 std::vector<std::string> colour_space_names();
 
