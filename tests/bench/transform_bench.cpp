@@ -1,18 +1,19 @@
 // Pixel transforms beside lcms2's cmsDoTransform and OpenColorIO's CPU
-// processor doing the same work on the same pixels in the same run, and
-// RGB → CMYK beside a naive scalar loop. Items per second are pixels.
+// processor doing the same work on the same pixels in the same run, and the
+// Transform's RGB → CMYK beside a naive scalar loop of the same formula.
+// Items per second are pixels.
 #include <benchmark/benchmark.h>
 #include <lcms2.h>
 
 #include <OpenColorIO/OpenColorIO.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
 
 #include "colourconv/conversion/transform.hpp"
-#include "colourconv/models/cmyk.hpp"
 
 namespace {
 
@@ -186,20 +187,45 @@ BENCHMARK(BM_lcms2_sRGB8_to_AdobeRGB8)->Unit(benchmark::kMillisecond);
 
 // --- RGB → CMYK ----------------------------------------------------------------
 
+// The Transform, float in and out, sRGB → CMYK over sRGB (the defaults:
+// normalised, full black, no start, no ink limit), as the naive loop below.
 void BM_colourconv_RGB_to_CMYK(benchmark::State& state) {
+  const Transform t = transform("srgb", "cmyk");
   const std::vector<float> in = random_floats(3 * kPixels);
   std::vector<float> out(4 * kPixels);
   for (auto _ : state) {
-    for (std::size_t p = 0; p < kPixels; ++p) {
-      const CMYK k = CMY_to_CMYK(RGB_to_CMY({in[3 * p], in[3 * p + 1], in[3 * p + 2]})).value;
-      out[4 * p] = static_cast<float>(k.C), out[4 * p + 1] = static_cast<float>(k.M);
-      out[4 * p + 2] = static_cast<float>(k.Y), out[4 * p + 3] = static_cast<float>(k.K);
-    }
+    t.apply(std::span<const float>(in), std::span<float>(out));
     benchmark::DoNotOptimize(out.data());
   }
   pixels_per_second(state);
 }
 BENCHMARK(BM_colourconv_RGB_to_CMYK)->Unit(benchmark::kMillisecond);
+
+// The same in 8 bits: RGB888 → CMYK 8-bit codes.
+void BM_colourconv_RGB8_to_CMYK8(benchmark::State& state) {
+  const Transform t = transform("srgb", "cmyk");
+  const std::vector<std::uint8_t> in = random_bytes(3 * kPixels);
+  std::vector<std::uint8_t> out(4 * kPixels);
+  for (auto _ : state) {
+    t.apply(std::span<const std::uint8_t>(in), std::span<std::uint8_t>(out));
+    benchmark::DoNotOptimize(out.data());
+  }
+  pixels_per_second(state);
+}
+BENCHMARK(BM_colourconv_RGB8_to_CMYK8)->Unit(benchmark::kMillisecond);
+
+// And back: float CMYK → sRGB.
+void BM_colourconv_CMYK_to_RGB(benchmark::State& state) {
+  const Transform t = transform("cmyk", "srgb");
+  const std::vector<float> in = random_floats(4 * kPixels);
+  std::vector<float> out(3 * kPixels);
+  for (auto _ : state) {
+    t.apply(std::span<const float>(in), std::span<float>(out));
+    benchmark::DoNotOptimize(out.data());
+  }
+  pixels_per_second(state);
+}
+BENCHMARK(BM_colourconv_CMYK_to_RGB)->Unit(benchmark::kMillisecond);
 
 // The baseline: the normalised formula written inline, no options, no checks.
 void BM_naive_RGB_to_CMYK(benchmark::State& state) {

@@ -7,19 +7,56 @@
 // input (256 and 65 536 entries) and the encoding one for 8-bit output (a
 // 65 536-entry table indexed by the linear value, and one 64 times finer for
 // the darkest 1/64, where a pure power's slope is too steep for the first),
-// and works in float
-// between. Pairs without a matrix path (to or from Lab, HSV, CMYK, …) run the
-// double-precision Conversion per pixel, so every pair of spaces works.
+// and works in float between.
+//
+// CMY and CMYK (models/cmyk.hpp) are compiled too: RGB (any space) → CMY or
+// CMYK, CMY or CMYK → RGB, and CMY/CMYK → CMY/CMYK. They are over the
+// encoded RGB of their own space (ColourSpace::rgb, sRGB unless named). When
+// the RGB space at the other end is that same space (primaries, white and a
+// transfer function whose round trip is exact: not rec709-oetf or
+// rec2020-oetf, whose segments leave a gap), the RGB → XYZ → RGB round trip,
+// the identity to rounding in the double path, is removed and the formulas
+// work on the samples; otherwise the path is decode, the folded matrix and
+// encode (both transfer functions computed, in double), then the formula.
+// The formulas are CMY_to_CMYK's and CMYK_to_CMY's in float, written over
+// encoded R, G, B (R = 1 − C) and w = 1 − K, so that nothing cancels in the
+// dark, where 1 − K is small:
+//   max = max(R, G, B) = 1 − n, after clamping R, G, B (so C, M, Y) to 0–1;
+//   w = 1 while n ≤ S (black start), else (1 − F) + F·max/(1 − S) (F the
+//   black fraction), and at least max: 1 − w is K₀ = F·(n − S)/(1 − S) ≤ n;
+//   normalised  K = 1 − w, C' = (w − R)/w, and 0 at w = 0 (K = 1);
+//   textbook    K = 1 − w, C' = w − R;
+//   none        K = 0,     C' = 1 − R;
+// and back: normalised R = (1 − K)(1 − C'), textbook R = (1 − K) − C',
+// none R = 1 − C'. A NaN component makes all four of C', M', Y', K NaN, as
+// CMY_to_CMYK does. The ink limit (options.cmyk.ink_limit_percent) is a
+// colorimetric search, not a per-pixel formula: a pair with a CMYK target
+// and an ink limit runs the double Conversion per pixel (compiled() false).
+// Example: float sRGB (0.25, 0.5, 0.75) → CMYK over sRGB is CMY (0.75, 0.5,
+// 0.25), normalised (2/3, 1/3, 0, 0.25) to float rounding.
+//
+// Other pairs without a matrix path (integer Lab, HSV, HLS, xyY, …, and
+// CMY/CMYK to or from XYZ or Lab) run the double-precision Conversion per
+// pixel, so every pair of spaces works.
 //
 // Agreement with the double path (Conversion), tested:
 //   uint8 → uint8   within 1 code of round(255·v) (the 16-bit index of the
-//                   encoding table moves a value by ≤ 1/65535 in linear light)
+//                   encoding table moves a value by ≤ 1/65535 in linear light);
+//                   CMY/CMYK over the same space: the nearest code but within
+//                   float rounding of a tie (the model has exact ties)
 //   uint16 → uint16 within 1 code of round(65535·v)
 //   float → float   within 2e-6 absolute for values in 0–1 (float rounding
 //                   over a decode, a 3×3 product and an encode; for Lab,
-//                   2e-6 of its 0–100 scale)
+//                   2e-6 of its 0–100 scale); CMY/CMYK over the same RGB
+//                   space within 5e-7 (a few float roundings of values ≤ 1,
+//                   and C' = 1 − R/w depends on ratios, which float keeps to
+//                   2⁻²⁴ relative however dark the colour)
 // Integer outputs are clamped to their range and rounded to nearest; NaN
-// becomes 0. apply() is const and thread-safe.
+// becomes 0. Float outputs are not clamped (CMYK clamps its CMY input, as
+// CMY_to_CMYK does). ±Inf inputs are not promised to agree with the double
+// path, whose RGB → XYZ → RGB matrices turn them into NaN; where the
+// same-space round trip is removed, an infinite RGB component clamps like
+// any other out-of-range one. apply() is const and thread-safe.
 #pragma once
 
 #include <cstdint>
@@ -46,7 +83,8 @@ class Transform {
   void apply(std::span<const std::uint8_t> in, std::span<float> out) const noexcept;
 
   const Conversion& conversion() const noexcept { return conversion_; }
-  // Whether the folded matrix path serves this pair (else per-pixel double).
+  // Whether the folded matrix path or the CMY/CMYK formulas serve this
+  // pair (else per-pixel double).
   bool compiled() const noexcept { return compiled_; }
 
  private:
@@ -66,6 +104,17 @@ class Transform {
   std::shared_ptr<const std::vector<std::uint8_t>> encode8_;      // linear·65535 → code
   std::shared_ptr<const std::vector<std::uint8_t>>
       encode8_dark_;  // linear·64·65535 → code, below 1/64
+
+  // The CMY/CMYK path: block by block, samples → RGB → samples.
+  template <typename In, typename Out>
+  void apply_device(std::span<const In> in, std::span<Out> out, float max_in,
+                    float max_out) const noexcept;
+  bool device_ = false;    // CMY or CMYK at one end (or both), RGB or CMY/CMYK at the other
+  bool same_rgb_ = false;  // both ends over the same RGB encoding: no matrix, no transfer
+  BlackGeneration generation_ = BlackGeneration::normalised;
+  // The black of CMY_to_CMYK over max = max(R, G, B):
+  // w = 1 − K = min(black_base_ + black_slope_·max, 1).
+  float black_base_ = 0, black_slope_ = 1;
 };
 
 }  // namespace colourconv
