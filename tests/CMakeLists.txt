@@ -45,6 +45,15 @@ target_link_libraries(crosscheck_tests PRIVATE colourconv::colour GTest::gtest_m
                       PkgConfig::CROSSCHECK)
 gtest_discover_tests(crosscheck_tests DISCOVERY_TIMEOUT 60)
 
+# Palette quality against ImageMagick and pngquant, run as programs (label
+# `quality`; `ctest -L quality` runs it alone). Without the tools the test
+# fails and names the Debian packages (imagemagick, pngquant).
+file(GLOB QUALITY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/quality/*_test.cpp)
+add_executable(quality_tests ${QUALITY_TESTS})
+target_include_directories(quality_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(quality_tests PRIVATE colourconv::framebuffer GTest::gtest_main)
+gtest_discover_tests(quality_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS quality)
+
 if(COLOURCONV_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -1,0 +1,98 @@
+// Quantisation: a palette of at most N colours for an image, and the image
+// mapped onto it (INDEXED8, nearest colour, no dithering).
+//
+// The image may be of any pixel format; it is converted to RGB888 in its own
+// RGB space (convert()) and its distinct colours counted. Distances are
+// Euclidean in the matching space (OKLab by default, or CIELAB), the same
+// coordinates as NearestColour. Methods:
+// - MedianCut (Heckbert 1982, "Color image quantization for frame buffer
+//   display"): start with one box holding every colour; repeatedly split the
+//   box of largest pixel-weighted squared error, across the axis of its
+//   largest weighted variance, at the weighted median; each box gives its
+//   weighted mean.
+// - Octree (Gervautz & Purgathofer 1988, "A simple method for color
+//   quantization: octree quantization"): the colours are the leaves of an
+//   8-level octree over the RGB bits; leaves are merged into their siblings,
+//   the merge that adds the least weighted squared error in the matching
+//   space first (the Ward criterion), one pair at a time so that exactly the
+//   number asked for remains; a node whose children have all been merged
+//   into one becomes a leaf of its parent.
+// - KMeans (Lloyd's algorithm over the weighted colours): seeded by
+//   MedianCut, each iteration assigns every colour to its nearest centre
+//   (an exact k-d tree search) and moves each centre to the weighted mean of
+//   its colours, until no assignment changes or `max_iterations`; a centre
+//   left with no colours is moved to the colour farthest from its centre.
+// A mean is taken back to RGB by the inverse of the matching space's
+// conversion, clamped to the RGB cube, rounded to 8-bit codes.
+//
+// Contract:
+// - N from 1 to 256. `fixed` colours (at most N) are in the palette exactly,
+//   first, in the order given (a repeated colour once); the method chooses
+//   the other N − |fixed| (k-means keeps the fixed centres still and lets the
+//   colours they attract count toward them).
+// - If the image's distinct colours together with the fixed ones number at
+//   most N, the palette is exactly those colours (fixed first, then the
+//   image's in order of OKLab/CIELAB lightness, then by code), so mapping
+//   reproduces the image exactly: quantising a 16-colour image to 16 colours
+//   gives it back unchanged.
+// - Generated entries are opaque and ordered by lightness (then by code).
+// - Deterministic: no random numbers are drawn; equal inputs give equal
+//   palettes on every run and machine (all sums in double, in a fixed order).
+//
+// The quality report is the quantised image (mapped by map_to_palette, no
+// dithering) against the original, in CIEDE2000 as image_difference.hpp
+// measures it (mean and nearest-rank 95th percentile).
+//
+// Example: an image of 1000 pixels of (255, 0, 0) and 10 of (250, 0, 0)
+// quantised to 1 colour by MedianCut gives the weighted mean, near
+// (255, 0, 0); to 2 colours, both exactly.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "colourconv/fb/image.hpp"
+#include "colourconv/fb/nearest_colour.hpp"
+#include "colourconv/fb/palette.hpp"
+#include "colourconv/result.hpp"
+
+namespace colourconv::fb {
+
+enum class QuantiseMethod : std::uint8_t { MedianCut, Octree, KMeans };
+
+// "median-cut", "octree", "kmeans" (also "k-means"), case-insensitive.
+Result<QuantiseMethod> quantise_method_by_name(std::string_view name);
+
+struct QuantiseOptions {
+  std::size_t colours = 256;  // N, 1–256
+  QuantiseMethod method = QuantiseMethod::KMeans;
+  MatchSpace space = MatchSpace::OKLab;
+  std::vector<Rgba8> fixed;  // must be in the palette
+  int max_iterations = 24;   // KMeans
+};
+
+struct QuantiseQuality {
+  double mean_delta_E_2000 = 0;
+  double p95_delta_E_2000 = 0;
+  double max_delta_E_2000 = 0;
+  std::size_t distinct_colours = 0;  // in the image
+  int iterations = 0;                // KMeans iterations run (0 for the others)
+};
+
+struct Quantisation {
+  Palette palette;
+  QuantiseQuality quality;
+};
+
+Result<Quantisation> quantise(ConstImageView image, const QuantiseOptions& options = {});
+
+// The image as INDEXED8 with `palette` (set on the result, as is the
+// image's RGB space): each pixel the NearestColour entry in `match`.
+// `threads` bands of rows are mapped at once, sharing one NearestColour
+// (0: one a hardware thread); the result does not depend on it.
+Result<Image> map_to_palette(ConstImageView image, const Palette& palette,
+                             MatchSpace match = MatchSpace::OKLab, std::size_t threads = 1);
+
+}  // namespace colourconv::fb
