@@ -1,0 +1,133 @@
+// Image files: read_image and write_image, the frame buffer ↔ PNG, TIFF,
+// JPEG, OpenEXR, BMP and Targa, each file carrying its colour space.
+//
+// Reading. PNGs are read with libpng: palettes kept as INDEXED1/2/4/8 with
+// their PLTE and tRNS alpha, 1/2/4-bit grey as GREY1/2/4, the rest as
+// GREY8/16, GREYA88/1616, RGB888/161616, RGBA8888/16161616 (a tRNS colour key
+// becomes alpha). Uncompressed 1/4/8-bit palette BMPs are read here too
+// (a colour table that is the full grey ramp gives GREY1/4/8). Every other
+// file goes through OpenImageIO and is mapped to the nearest PixelFormat
+// (oiio_file.hpp: GREY8/16/32F, GREYA88/1616, RGB888/161616/16F/32F,
+// RGBA8888/16161616/16F/32F, pre-multiplied for OpenEXR and associated-alpha
+// TIFF); more than four channels, or four that are not RGBA (CMYK), are
+// errors naming them. (Why PNG does not go through OpenImageIO: png_file.hpp.)
+//
+// The colour space, from the first of these the file has:
+//   1. an embedded ICC profile (PNG iCCP, TIFF tag, JPEG APP2): icc_profile.hpp;
+//   2. PNG sRGB chunk → srgb;
+//   3. PNG cHRM and/or gAMA: the primaries (sRGB's when only gAMA) with the
+//      gamma 1/gAMA, a built-in space when they are one (space_from_icc's
+//      tolerances);
+//   4. OpenEXR: its chromaticities attribute, linear; without one Rec.709
+//      primaries, linear (rec709-linear), as the OpenEXR specification says;
+//   5. OpenImageIO's "oiio:ColorSpace" when it names a space (sRGB, Linear,
+//      Rec709, AdobeRGB, GammaCorrectedG, …);
+//   6. nothing: sRGB, as browsers and Exif assume.
+// What could not be honoured (a LUT profile approximated, an Exif rotation
+// not applied, a second subimage) is listed in ImageFile::notes.
+//
+// Writing (by extension: .png, .tif/.tiff, .jpg/.jpeg, .exr, .bmp, .tga).
+// The pixels are written in the format the type holds natively, else in the
+// nearest one, converted with fb::convert (WriteReport::format says which):
+//   PNG   GREY1/2/4/8/16, GREYA88/1616, RGB888/161616, RGBA8888/16161616 and
+//         indexed, through libpng; indexed images at the smallest depth that
+//         holds the palette (≤ 2 entries 1 bit, ≤ 4 2, ≤ 16 4, else 8) with a
+//         tRNS chunk when any entry has alpha < 255. Float → 16-bit.
+//   TIFF  grey, grey + alpha, RGB, RGBA in 8 and 16 bits, half and float,
+//         straight or associated alpha.
+//   JPEG  GREY8 and RGB888 (16-bit and float → 8-bit); no alpha.
+//   EXR   RGB16F, RGBA16F_PRE, RGB32F, RGBA32F_PRE, GREY32F (Y), linear:
+//         values are converted to the linear form of their space, 8-bit
+//         samples to half, 16-bit to float, straight alpha pre-multiplied.
+//   BMP   indexed (opaque palettes) and GREY1/4/8 as palette BMPs written
+//         here; RGB888 and RGBA8888 (24/32-bit) through OpenImageIO.
+//   TGA   GREY8, GREYA88, RGB888, RGBA8888.
+// Everywhere: sample order is normalised (BGR888 → RGB888, ARGB8888 →
+// RGBA8888, RGBX8888 → RGB888), pre-multiplied alpha is made straight where
+// the type holds straight alpha, an indexed image whose type has no palettes
+// is expanded to RGB888 / RGBA8888, sub-byte grey widens to GREY8. Errors:
+// packed formats (RGB565, RGBA4444, RGBA1010102, …: write them with
+// write_raw, or convert them first), alpha into JPEG, a palette with alpha
+// into BMP, and a colour space BMP or Targa cannot record (they carry none:
+// only sRGB, or sRGB primaries with another transfer, which is re-encoded to
+// sRGB, can be written).
+// The colour space travels as: PNG — the sRGB chunk (with gAMA and cHRM) for
+// srgb, otherwise iCCP plus, when the transfer is a pure power law, cHRM and
+// gAMA for decoders without ICC support; TIFF and JPEG — an ICC profile;
+// OpenEXR — chromaticities. Grey pixels carry a grey profile (tone curve and
+// white; the ICC allows no other on grey data), so they come back with sRGB's
+// primaries, which for grey is the same colorimetry. With
+// WriteOptions::tag_space false nothing is recorded (the file reads as sRGB;
+// OpenEXR as linear Rec.709) and BMP/Targa take any space's values as they
+// are. A 16-bit or float image written to an 8-bit type is rounded (no
+// dither).
+// The file is written to a temporary file beside the target and renamed over
+// it when complete; on any error nothing is left behind.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "colourconv/fb/convert.hpp"
+#include "colourconv/fb/image.hpp"
+#include "colourconv/result.hpp"
+
+namespace colourconv::fb {
+
+enum class FileType : std::uint8_t { PNG, TIFF, JPEG, OpenEXR, BMP, TGA };
+
+// "PNG", "TIFF", "JPEG", "OpenEXR", "BMP", "TGA".
+std::string_view file_type_name(FileType type) noexcept;
+// From the extension, case-insensitive; the error lists the known ones.
+Result<FileType> file_type_by_extension(const std::filesystem::path& path);
+
+// Where an image's colour space came from.
+enum class SpaceSource : std::uint8_t {
+  Untagged,           // nothing in the file: sRGB
+  IccProfile,         // an embedded ICC profile
+  PngSrgb,            // the PNG sRGB chunk
+  PngChromaticities,  // PNG cHRM and/or gAMA
+  ExrChromaticities,  // the OpenEXR chromaticities attribute
+  ExrDefault,         // OpenEXR without chromaticities: Rec.709 primaries, linear
+  OiioColourSpace,    // OpenImageIO's oiio:ColorSpace
+};
+
+struct ImageFile {
+  Image image;         // its space() and, for palette files, palette() set
+  std::string format;  // the reader's name: "png", "bmp", "tiff", "jpeg", "openexr", …
+  SpaceSource space_source = SpaceSource::Untagged;
+  std::string space_detail;        // e.g. "ICC profile 'Display P3'", "sRGB chunk"
+  std::vector<std::string> notes;  // what was approximated, assumed or ignored
+};
+
+Result<ImageFile> read_image(const std::filesystem::path& path);
+
+struct WriteOptions {
+  std::optional<FileType> type;  // default: from the extension
+  int jpeg_quality = 95;         // 1–100
+  bool tag_space = true;         // false: no ICC profile, colour chunks or chromaticities
+  ConvertOptions convert;        // when the pixels must change format or space
+};
+
+struct WriteReport {
+  FileType type = FileType::PNG;
+  PixelFormat format;      // the pixels as stored in the file
+  bool converted = false;  // they went through fb::convert first
+  std::string
+      space_tag;  // "sRGB chunk", "iCCP + cHRM + gAMA", "ICC profile", "chromaticities", "none"
+};
+
+// The format `type` stores an image of `format` in (the table above), or the
+// error write_image would give. For an indexed format, `palette` decides
+// the bit depth and whether alpha is needed.
+Result<PixelFormat> file_pixel_format(FileType type, const PixelFormat& format,
+                                      const Palette* palette = nullptr);
+
+Result<WriteReport> write_image(const std::filesystem::path& path, ConstImageView image,
+                                const WriteOptions& options = {});
+
+}  // namespace colourconv::fb

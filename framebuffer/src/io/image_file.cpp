@@ -1,0 +1,494 @@
+#include "colourconv/fb/io/image_file.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+#include "colourconv/fb/io/icc_profile.hpp"
+#include "io/atomic_file.hpp"
+#include "io/bmp_file.hpp"
+#include "io/oiio_file.hpp"
+#include "io/png_file.hpp"
+#include "io/space_match.hpp"
+
+namespace colourconv::fb {
+
+namespace {
+
+using io_detail::prefix;
+using io_detail::system_error_text;
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// --- the colour space of a file being read ------------------------------------------
+
+struct SpaceFound {
+  RgbSpace space;
+  SpaceSource source = SpaceSource::Untagged;
+  std::string detail;
+};
+
+void append(std::vector<std::string>& to, std::vector<std::string> from) {
+  for (std::string& s : from) to.push_back(std::move(s));
+}
+
+std::optional<SpaceFound> space_from_profile(const std::vector<std::byte>& icc,
+                                             const PixelFormat& pixels,
+                                             const std::filesystem::path& path,
+                                             std::vector<std::string>& notes) {
+  Result<IccReading> reading = space_from_icc(icc);
+  if (!reading) {
+    notes.push_back(prefix(path) +
+                    "its embedded ICC profile was ignored: " + reading.error().message);
+    return std::nullopt;
+  }
+  for (const std::string& n : reading->notes) notes.push_back(prefix(path) + n);
+  if (reading->grey && !pixels.is_grey())
+    notes.push_back(prefix(path) + "a grey ICC profile on colour pixels; sRGB primaries assumed");
+  return SpaceFound{reading->space, SpaceSource::IccProfile,
+                    "ICC profile '" + reading->description + "'"};
+}
+
+std::optional<SpaceFound> space_from_png_chunks(const io_detail::PngColourChunks& c,
+                                                const PixelFormat& pixels,
+                                                const std::filesystem::path& path,
+                                                std::vector<std::string>& notes) {
+  if (c.icc)
+    if (auto found = space_from_profile(*c.icc, pixels, path, notes)) return found;
+  if (c.srgb) return SpaceFound{sRGB_space(), SpaceSource::PngSrgb, "sRGB chunk"};
+  if (!c.chromaticities && !c.file_gamma) return std::nullopt;
+  const RgbSpace& srgb = sRGB_space();
+  const std::array<xy, 4> p = c.chromaticities
+                                  ? *c.chromaticities
+                                  : std::array<xy, 4>{srgb.red, srgb.green, srgb.blue, srgb.white};
+  TransferFunction transfer(TransferKind::sRGB);
+  if (c.file_gamma)
+    transfer = io_detail::transfer_from_gamma(1 / *c.file_gamma);
+  else
+    notes.push_back(prefix(path) + "a cHRM chunk without gAMA; the sRGB transfer function assumed");
+  const std::string what = c.chromaticities && c.file_gamma ? "cHRM and gAMA"
+                           : c.chromaticities               ? "cHRM"
+                                                            : "gAMA";
+  Result<io_detail::SpaceMatch> match =
+      io_detail::identify_space(p[0], p[1], p[2], p[3], io_detail::sample_decode(transfer), what);
+  if (!match) {
+    notes.push_back(prefix(path) + "its " + what +
+                    " chunks were ignored: " + match.error().message);
+    return std::nullopt;
+  }
+  for (const std::string& n : match->notes) notes.push_back(prefix(path) + n);
+  return SpaceFound{match->space, SpaceSource::PngChromaticities, what + " chunks"};
+}
+
+// OpenImageIO's colour-space names (its documentation, "Color information
+// metadata", and the OCIO built-in names it uses).
+std::optional<RgbSpace> space_from_oiio_name(const std::string& name) {
+  const std::string n = lower(name);
+  const char* builtin = nullptr;
+  if (n == "srgb" || n == "srgb_rec709_scene" || n == "srgb_tx" || n == "srgb - texture")
+    builtin = "srgb";
+  else if (n == "linear" || n == "lin_srgb" || n == "lin_rec709" || n == "scene_linear" ||
+           n == "linear rec.709 (srgb)")
+    builtin = "rec709-linear";
+  else if (n == "rec709")
+    builtin = "rec709";
+  else if (n == "adobergb" || n == "adobe rgb")
+    builtin = "adobe-rgb";
+  else if (n == "rec2020")
+    builtin = "rec2020";
+  else if (n == "lin_rec2020")
+    builtin = "rec2020-linear";
+  else if (n == "displayp3" || n == "display p3" || n == "p3-d65")
+    builtin = "display-p3";
+  if (builtin != nullptr) {
+    if (Result<RgbSpace> s = rgb_space_by_name(builtin)) return *s;
+    return std::nullopt;
+  }
+  for (const char* gamma_prefix : {"gammacorrected", "gamma"}) {
+    const std::string p = gamma_prefix;
+    if (n.rfind(p, 0) == 0 && n.size() > p.size()) {
+      char* end = nullptr;
+      const double g = std::strtod(n.c_str() + p.size(), &end);
+      if (end != nullptr && *end == 0 && g >= 0.1 && g <= 10) {
+        const RgbSpace& s = sRGB_space();
+        Result<RgbSpace> space = rgb_space_by_name(io_detail::custom_space_name(
+            s.red, s.green, s.blue, s.white, io_detail::transfer_from_gamma(g)));
+        if (space) return *space;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<SpaceFound> space_from_oiio(const io_detail::OiioRead& r,
+                                          const std::filesystem::path& path,
+                                          std::vector<std::string>& notes) {
+  if (r.icc)
+    if (auto found = space_from_profile(*r.icc, r.image.format(), path, notes)) return found;
+  if (r.format == "openexr") {
+    if (r.chromaticities) {
+      const std::array<xy, 4>& c = *r.chromaticities;
+      Result<io_detail::SpaceMatch> match = io_detail::identify_space(
+          c[0], c[1], c[2], c[3], io_detail::sample_decode(TransferFunction()),
+          "the OpenEXR chromaticities");
+      if (match) {
+        for (const std::string& n : match->notes) notes.push_back(prefix(path) + n);
+        return SpaceFound{match->space, SpaceSource::ExrChromaticities, "chromaticities attribute"};
+      }
+      notes.push_back(prefix(path) + "its chromaticities were ignored: " + match.error().message);
+    }
+    if (Result<RgbSpace> s = rgb_space_by_name("rec709-linear"))
+      return SpaceFound{*s, SpaceSource::ExrDefault, "OpenEXR default (Rec.709 primaries, linear)"};
+  }
+  // OpenImageIO labels every PNM "Rec709" from the Netpbm specification's
+  // wording, not from anything in the file; PPMs in the wild (ImageMagick's,
+  // netpbm's own converters) hold sRGB, the default for an untagged file.
+  if (!r.colour_space.empty() && r.format != "pnm") {
+    if (std::optional<RgbSpace> s = space_from_oiio_name(r.colour_space))
+      return SpaceFound{*s, SpaceSource::OiioColourSpace,
+                        "OpenImageIO colour space '" + r.colour_space + "'"};
+    notes.push_back(prefix(path) + "OpenImageIO's colour space '" + r.colour_space +
+                    "' is not one colourconv knows; sRGB assumed");
+  }
+  return std::nullopt;
+}
+
+// --- writing --------------------------------------------------------------------------
+
+Error packed_format_error(const PixelFormat& f) {
+  return Error{std::string(f.name) +
+               " is a raw frame-buffer format, which no image file type holds: write it with "
+               "--raw (write_raw), or convert it to " +
+               (f.has_alpha() ? "RGBA8888" : "RGB888") + " first"};
+}
+
+Error needs_palette(const PixelFormat& f) {
+  return Error{"the " + std::string(f.name) + " image has no palette; expected one to write it"};
+}
+
+int palette_bits(std::size_t entries, bool two_bit) {
+  if (entries <= 2) return 1;
+  if (entries <= 4 && two_bit) return 2;
+  if (entries <= 16) return 4;
+  return 8;
+}
+
+PixelFormat indexed_format(int bits) {
+  using namespace formats;
+  return bits == 1 ? INDEXED1 : bits == 2 ? INDEXED2 : bits == 4 ? INDEXED4 : INDEXED8;
+}
+
+bool pure_power(const TransferFunction& t, double& gamma) {
+  switch (t.kind()) {
+    case TransferKind::linear:
+      gamma = 1;
+      return true;
+    case TransferKind::gamma:
+      gamma = t.gamma();
+      return true;
+    case TransferKind::adobe_RGB:
+      gamma = 563.0 / 256.0;
+      return true;
+    case TransferKind::BT1886:
+      gamma = 2.4;
+      return true;
+    default:
+      return false;
+  }
+}
+
+// The iCCP profile name: 1–79 printable Latin-1 characters (PNG §11.3.3.3).
+std::string icc_chunk_name(const std::string& space_name) {
+  std::string n;
+  for (char c : space_name)
+    if (c >= 32 && c < 127 && !(c == ' ' && (n.empty() || n.back() == ' '))) n += c;
+  while (!n.empty() && n.back() == ' ') n.pop_back();
+  if (n.size() > 79) n.resize(79);
+  return n.empty() ? "ICC profile" : n;
+}
+
+Result<bool> check_indices(const ConstImageView& v) {
+  const PixelFormat& f = v.format();
+  const std::size_t size = v.palette()->size();
+  const unsigned bits = f.bits_per_pixel;
+  for (std::size_t y = 0; y < v.height(); ++y)
+    for (std::size_t x = 0; x < v.width(); ++x) {
+      const std::size_t bit = x * bits;
+      const unsigned index =
+          (static_cast<unsigned>(v.row(y)[bit / 8]) >> (8 - bits - bit % 8)) & ((1u << bits) - 1);
+      if (index >= size)
+        return Error{"pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") has index " +
+                     std::to_string(index) + ", beyond the palette's " + std::to_string(size) +
+                     " entries"};
+    }
+  return true;
+}
+
+}  // namespace
+
+std::string_view file_type_name(FileType type) noexcept {
+  switch (type) {
+    case FileType::PNG:
+      return "PNG";
+    case FileType::TIFF:
+      return "TIFF";
+    case FileType::JPEG:
+      return "JPEG";
+    case FileType::OpenEXR:
+      return "OpenEXR";
+    case FileType::BMP:
+      return "BMP";
+    case FileType::TGA:
+      return "TGA";
+  }
+  return "?";
+}
+
+Result<FileType> file_type_by_extension(const std::filesystem::path& path) {
+  const std::string ext = lower(path.extension().string());
+  if (ext == ".png") return FileType::PNG;
+  if (ext == ".tif" || ext == ".tiff") return FileType::TIFF;
+  if (ext == ".jpg" || ext == ".jpeg") return FileType::JPEG;
+  if (ext == ".exr") return FileType::OpenEXR;
+  if (ext == ".bmp") return FileType::BMP;
+  if (ext == ".tga") return FileType::TGA;
+  return Error{prefix(path) +
+               (ext.empty() ? std::string("no file extension")
+                            : "unknown image file type '" + path.extension().string() + "'") +
+               "; expected .png, .tif, .tiff, .jpg, .jpeg, .exr, .bmp or .tga (raw frame "
+               "buffers are written with --raw)"};
+}
+
+Result<PixelFormat> file_pixel_format(FileType type, const PixelFormat& f, const Palette* palette) {
+  using namespace formats;
+  if (f.packing == Packing::Word) return packed_format_error(f);
+  if (f.is_indexed() && (palette == nullptr || palette->empty())) return needs_palette(f);
+  const bool alpha = f.is_indexed() ? palette->has_alpha() : f.has_alpha();
+  const bool pre = f.alpha == AlphaKind::Premultiplied;
+  const int bits = f.is_float() ? 0 : f.fields[0].bits;  // unsigned sample bits
+  const bool half = f.sample == SampleType::Half, single = f.sample == SampleType::Float;
+  const std::string type_name(file_type_name(type));
+  switch (type) {
+    case FileType::PNG:
+      if (f.is_indexed()) return indexed_format(palette_bits(palette->size(), true));
+      if (f.is_grey() && !alpha) return bits >= 1 && bits <= 8 ? f : GREY16;
+      if (f.is_grey()) return bits == 8 ? GREYA88 : GREYA1616;
+      if (!alpha) return bits == 8 ? RGB888 : RGB161616;
+      return bits == 8 ? RGBA8888 : RGBA16161616;
+    case FileType::TIFF:
+      if (f.is_indexed()) return alpha ? RGBA8888 : RGB888;
+      if (f.is_grey() && !alpha) return bits == 16 ? GREY16 : single ? GREY32F : GREY8;
+      if (f.is_grey()) return bits == 8 ? GREYA88 : GREYA1616;
+      if (!alpha) return bits == 8 ? RGB888 : bits == 16 ? RGB161616 : half ? RGB16F : RGB32F;
+      if (pre)
+        return bits == 8    ? RGBA8888_PRE
+               : bits == 16 ? RGBA16161616_PRE
+               : half       ? RGBA16F_PRE
+                            : RGBA32F_PRE;
+      return bits == 8 ? RGBA8888 : bits == 16 ? RGBA16161616 : half ? RGBA16F : RGBA32F;
+    case FileType::JPEG:
+      if (alpha)
+        return Error{type_name + " holds no alpha channel, and " + std::string(f.name) +
+                     (f.is_indexed() ? " has a translucent palette entry" : " has alpha") +
+                     ": write .png, .tif or .exr, or drop the alpha first (convert to " +
+                     (f.is_grey() ? "GREY8" : "RGB888") + ")"};
+      return f.is_grey() ? GREY8 : RGB888;
+    case FileType::OpenEXR:
+      if (f.is_grey() && !alpha) return GREY32F;
+      if (!alpha) return bits == 8 || half || f.is_indexed() ? RGB16F : RGB32F;
+      return bits == 8 || half || f.is_indexed() ? RGBA16F_PRE : RGBA32F_PRE;
+    case FileType::BMP:
+      if (f.is_indexed()) {
+        if (alpha)
+          return Error{"BMP palettes hold no alpha, and this " + std::string(f.name) +
+                       " palette has translucent entries: write .png, or make the palette "
+                       "opaque first"};
+        return indexed_format(palette_bits(palette->size(), false));
+      }
+      if (f.is_grey() && !alpha) return bits == 1 ? GREY1 : bits == 2 || bits == 4 ? GREY4 : GREY8;
+      return alpha ? RGBA8888 : RGB888;
+    case FileType::TGA:
+      if (f.is_indexed()) return alpha ? RGBA8888 : RGB888;
+      if (f.is_grey()) return alpha ? GREYA88 : GREY8;
+      return alpha ? RGBA8888 : RGB888;
+  }
+  return Error{"unknown file type"};
+}
+
+Result<ImageFile> read_image(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    return Error{prefix(path) + "is a folder; expected an image file"};
+  unsigned char head[64] = {};
+  std::size_t got = 0;
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return Error{prefix(path) + "cannot open it: " + system_error_text(errno)};
+    in.read(reinterpret_cast<char*>(head), sizeof head);
+    got = static_cast<std::size_t>(in.gcount());
+  }
+  if (got == 0) return Error{prefix(path) + "empty file; expected an image"};
+
+  ImageFile file;
+  std::optional<SpaceFound> found;
+  if (io_detail::is_png_signature(head, got)) {
+    Result<io_detail::PngImage> png = io_detail::read_png(path);
+    if (!png) return png.error();
+    file.format = "png";
+    file.image = std::move(png->image);
+    for (const std::string& w : png->info.warnings) file.notes.push_back(prefix(path) + w);
+    found = space_from_png_chunks(png->info.colour, file.image.format(), path, file.notes);
+  } else if (io_detail::is_palette_bmp(head, got)) {
+    Result<Image> image = io_detail::read_palette_bmp(path);
+    if (!image) return image.error();
+    file.image = std::move(*image);
+    file.format = "bmp";
+  } else {
+    Result<io_detail::OiioRead> r = io_detail::read_with_oiio(path);
+    if (!r) return r.error();
+    append(file.notes, std::move(r->notes));
+    found = space_from_oiio(*r, path, file.notes);
+    file.image = std::move(r->image);
+    file.format = r->format;
+  }
+  if (found) {
+    file.image.set_space(found->space);
+    file.space_source = found->source;
+    file.space_detail = std::move(found->detail);
+  } else {
+    file.image.set_space(sRGB_space());
+    file.space_source = SpaceSource::Untagged;
+    file.space_detail = "untagged (sRGB assumed)";
+  }
+  return file;
+}
+
+Result<WriteReport> write_image(const std::filesystem::path& path, ConstImageView image,
+                                const WriteOptions& options) {
+  FileType type;
+  if (options.type) {
+    type = *options.type;
+  } else {
+    Result<FileType> t = file_type_by_extension(path);
+    if (!t) return t.error();
+    type = *t;
+  }
+  if (image.data() == nullptr || image.width() == 0)
+    return Error{prefix(path) + "the image to write is empty"};
+  if (options.jpeg_quality < 1 || options.jpeg_quality > 100)
+    return Error{prefix(path) + "JPEG quality " + std::to_string(options.jpeg_quality) +
+                 " is out of range; expected 1 to 100"};
+  const PixelFormat& source = image.format();
+  Result<PixelFormat> target = file_pixel_format(type, source, image.palette());
+  if (!target) return Error{prefix(path) + target.error().message};
+  if (source.is_indexed())
+    if (Result<bool> ok = check_indices(image); !ok)
+      return Error{prefix(path) + ok.error().message};
+
+  // The space the file's values are in.
+  RgbSpace space = image.space();
+  if (type == FileType::OpenEXR) {
+    if (!space.transfer.is_linear()) space = io_detail::linear_form(space);
+  } else if ((type == FileType::BMP || type == FileType::TGA) && options.tag_space &&
+             !io_detail::same_colorimetry(space, sRGB_space())) {
+    if (!io_detail::same_primaries(space, sRGB_space()))
+      return Error{prefix(path) + std::string(file_type_name(type)) +
+                   " files cannot record a colour space, and " + space.name +
+                   " is not sRGB (it would be read back as sRGB): convert the image to srgb "
+                   "first, or write .png, .tif or .jpg, which carry an ICC profile"};
+    space = sRGB_space();  // same primaries: re-encoded, no gamut lost
+  }
+
+  WriteReport report;
+  report.type = type;
+  report.format = *target;
+  std::optional<Image> converted;
+  ConstImageView pixels = image;
+  if (!(*target == source) || !io_detail::same_colorimetry(space, image.space())) {
+    Result<Image> dst = Image::make(image.width(), image.height(), *target);
+    if (!dst) return Error{prefix(path) + dst.error().message};
+    dst->set_space(space);
+    if (target->is_indexed()) dst->set_palette(*image.palette());
+    Result<ConvertReport> c = convert(image, dst->view(), options.convert);
+    if (!c) return Error{prefix(path) + c.error().message};
+    converted = std::move(*dst);
+    pixels = std::as_const(*converted).view();
+    report.converted = true;
+  }
+
+  // What the file says about its colours.
+  io_detail::PngColourTag png_tag;
+  io_detail::OiioWrite oiio;
+  oiio.jpeg_quality = options.jpeg_quality;
+  report.space_tag = "none";
+  if (options.tag_space) {
+    const bool srgb = io_detail::same_colorimetry(space, sRGB_space());
+    if (type == FileType::PNG && srgb) {
+      png_tag.srgb = true;
+      report.space_tag = "sRGB chunk";
+    } else if (type == FileType::PNG || type == FileType::TIFF || type == FileType::JPEG) {
+      // Grey pixels may carry only a grey profile (ICC.1 §7.2.6; libpng enforces it).
+      const bool grey = pixels.format().is_grey();
+      Result<std::vector<std::byte>> icc =
+          icc_profile_from_space(space, grey ? IccData::Grey : IccData::RGB);
+      if (!icc) return Error{prefix(path) + icc.error().message};
+      if (type == FileType::PNG) {
+        png_tag.icc = std::move(*icc);
+        png_tag.icc_name = icc_chunk_name(space.name);
+        report.space_tag = "iCCP";
+        if (double gamma = 0; pure_power(space.transfer, gamma)) {
+          if (!grey)
+            png_tag.chromaticities =
+                std::array<xy, 4>{space.red, space.green, space.blue, space.white};
+          png_tag.file_gamma = 1 / gamma;
+          report.space_tag = grey ? "iCCP + gAMA" : "iCCP + cHRM + gAMA";
+        }
+      } else {
+        oiio.icc = std::move(*icc);
+        report.space_tag = "ICC profile";
+      }
+    } else if (type == FileType::OpenEXR) {
+      oiio.chromaticities = std::array<xy, 4>{space.red, space.green, space.blue, space.white};
+      report.space_tag = "chromaticities";
+    }
+  }
+
+  Result<io_detail::TempFile> temp = io_detail::TempFile::create(path);
+  if (!temp) return temp.error();
+  Result<bool> written = true;
+  switch (type) {
+    case FileType::PNG:
+      written = io_detail::write_png(temp->path(), path, pixels, png_tag);
+      break;
+    case FileType::BMP:
+      if (pixels.format().bits_per_pixel <= 8) {
+        written = io_detail::write_palette_bmp(temp->path(), path, pixels);
+        break;
+      }
+      oiio.format = "bmp";
+      written = io_detail::write_with_oiio(temp->path(), path, pixels, oiio);
+      break;
+    case FileType::TIFF:
+    case FileType::JPEG:
+    case FileType::OpenEXR:
+    case FileType::TGA:
+      oiio.format = type == FileType::TIFF      ? "tiff"
+                    : type == FileType::JPEG    ? "jpeg"
+                    : type == FileType::OpenEXR ? "openexr"
+                                                : "targa";
+      written = io_detail::write_with_oiio(temp->path(), path, pixels, oiio);
+      break;
+  }
+  if (!written) return written.error();  // the temporary goes with `temp`
+  Result<bool> committed = temp->commit();
+  if (!committed) return committed.error();
+  return report;
+}
+
+}  // namespace colourconv::fb
