@@ -6,6 +6,7 @@ add_executable(colourconv
   describe_command.cpp
   facts.cpp
   gamut_command.cpp
+  image_command.cpp
   list_command.cpp
   main.cpp
   report.cpp

@@ -7,6 +7,8 @@
 #include "colourconv/colorimetry/illuminant.hpp"
 #include "colourconv/conversion/colour_space.hpp"
 #include "colourconv/difference/delta_e.hpp"
+#include "colourconv/fb/builtin_palettes.hpp"
+#include "colourconv/fb/pixel_format.hpp"
 #include "colourconv/gamut/gamut_mapping.hpp"
 #include "command.hpp"
 
@@ -26,6 +28,10 @@ struct Group {
 std::vector<Group> groups() {
   std::vector<std::string> command_names;
   for (const Command& c : commands()) command_names.push_back(c.name);
+  std::vector<std::string> formats, aliases;
+  for (const fb::PixelFormat& f : fb::pixel_formats()) formats.emplace_back(f.name);
+  for (const fb::FormatAlias& a : fb::pixel_format_aliases())
+    aliases.push_back(std::string(a.alias) + "=" + std::string(a.format));
   return {
       {"commands", command_names},
       {"observers", {"1931", "1964"}},
@@ -38,6 +44,12 @@ std::vector<Group> groups() {
       {"delta_e_methods", delta_e_method_names()},
       {"cmyk_forms", black_generation_names()},
       {"gamut_mappings", gamut_mapping_names()},
+      {"pixel_formats", formats},
+      {"pixel_format_aliases", aliases},
+      {"scan_orders", {"linear", "interleave:N", "zx-spectrum"}},
+      {"palettes", fb::builtin_palette_names()},
+      {"palette_methods", {"median-cut", "octree", "kmeans"}},
+      {"image_files", {"png", "tif", "tiff", "jpg", "jpeg", "exr", "bmp", "tga", "raw", "gif"}},
   };
 }
 
@@ -64,7 +76,8 @@ int run(const Options& o) {
 
 Command list_command() {
   return {
-      "list", "Names of commands, observers, illuminants, adaptations and spaces",
+      "list",
+      "Names of commands, observers, illuminants, adaptations, spaces, pixel formats and palettes",
       [](CLI::App& app) -> Action {
         auto o = std::make_shared<Options>();
         app.footer("List the names colourconv accepts, one group a line: `GROUP name name ...`.");

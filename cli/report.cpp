@@ -40,6 +40,17 @@ Report& Report::number(std::string key, double value) {
   return *this;
 }
 
+Report& Report::counts(std::string key, std::vector<std::uint64_t> values) {
+  std::vector<double> v(values.begin(), values.end());
+  entries_.emplace_back(std::move(key), Numbers{std::move(v), false, true});
+  return *this;
+}
+
+Report& Report::count(std::string key, std::uint64_t value) {
+  entries_.emplace_back(std::move(key), Numbers{{static_cast<double>(value)}, true, true});
+  return *this;
+}
+
 Report& Report::undefined(std::string key) {
   entries_.emplace_back(std::move(key), std::monostate{});
   return *this;
@@ -67,11 +78,15 @@ void Report::write(std::FILE* out, const OutputOptions& options) const {
     for (const auto& [key, value] : entries_) {
       nlohmann::ordered_json& slot = object[key];
       if (const auto* n = std::get_if<Numbers>(&value)) {
+        const auto one = [&](double v) -> nlohmann::ordered_json {
+          if (n->integral) return static_cast<std::uint64_t>(v);
+          return json_number(v, p);
+        };
         if (n->scalar) {
-          slot = json_number(n->values.front(), p);
+          slot = one(n->values.front());
         } else {
           slot = nlohmann::ordered_json::array();
-          for (double v : n->values) slot.push_back(json_number(v, p));
+          for (double v : n->values) slot.push_back(one(v));
         }
       } else if (const auto* s = std::get_if<std::string>(&value)) {
         slot = *s;
@@ -91,7 +106,9 @@ void Report::write(std::FILE* out, const OutputOptions& options) const {
   for (const auto& [key, value] : entries_) {
     std::string line = key;
     if (const auto* n = std::get_if<Numbers>(&value)) {
-      for (double v : n->values) line += ' ' + format_number(v, p);
+      for (double v : n->values)
+        line += ' ' + (n->integral ? fmt::format("{}", static_cast<std::uint64_t>(v))
+                                   : format_number(v, p));
     } else if (const auto* s = std::get_if<std::string>(&value)) {
       line += ' ' + *s;
     } else if (const auto* b = std::get_if<bool>(&value)) {

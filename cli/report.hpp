@@ -2,6 +2,7 @@
 // either as plain `KEY v1 v2 …` lines or as one JSON object on one line.
 #pragma once
 
+#include <cstdint>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -21,6 +22,9 @@ class Report {
   // unless `scalar` is set).
   Report& numbers(std::string key, std::vector<double> values);
   Report& number(std::string key, double value);
+  // Whole numbers (sizes, counts): printed without decimals, JSON integers.
+  Report& counts(std::string key, std::vector<std::uint64_t> values);
+  Report& count(std::string key, std::uint64_t value);
   // A value that is undefined for this input: plain output prints the key
   // alone, JSON prints null.
   Report& undefined(std::string key);
@@ -36,6 +40,7 @@ class Report {
   struct Numbers {
     std::vector<double> values;
     bool scalar;
+    bool integral = false;
   };
   struct Pairs {
     std::vector<std::pair<double, double>> values;

@@ -8,7 +8,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(g++ cmake make pkg-config googletest libgtest-dev libgmock-dev libbenchmark-dev
-          libcli11-dev libfmt-dev nlohmann-json3-dev liblcms2-dev libopencolorio-dev)
+          libcli11-dev libfmt-dev nlohmann-json3-dev liblcms2-dev libopencolorio-dev
+          libopenimageio-dev libpng-dev libgif-dev
+          imagemagick pngquant)  # the last two: the palette-quality comparison test
 
 install_missing() {
   local missing=()
@@ -44,6 +46,9 @@ case "${1:-}" in
     echo
     echo "\$ colourconv describe 0.3127,0.3290"
     "$exe" describe 0.3127,0.3290
+    echo
+    echo "\$ colourconv image examples/ocean.png build/release/ocean.gif --cycle 2:5:1 --frames 4 --describe"
+    "$exe" image examples/ocean.png build/release/ocean.gif --cycle 2:5:1 --frames 4 --describe
     ;;
   test)
     install_missing

@@ -115,7 +115,7 @@ Result<PixelFormat> pixel_format_by_name(std::string_view name) {
     known += p.name;
   }
   return Error{"unknown pixel format '" + std::string(name) + "': expected one of " + known +
-               " (or an alias such as drm:ARGB8888; `colourconv list formats` lists them)"};
+               " (or an alias such as drm:ARGB8888; `colourconv list` lists them)"};
 }
 
 namespace {

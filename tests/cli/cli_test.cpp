@@ -16,65 +16,12 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_fixture.hpp"
+
 namespace {
 
+using namespace cli_test;
 namespace fs = std::filesystem;
-
-struct Outcome {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           fmt::format("colourconv-cli-{}-{}", ::getpid(),
-                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
-
-  Outcome run(const std::vector<std::string>& args, const std::string& input = "") {
-    std::string command = quote(COLOURCONV_EXE);
-    for (const std::string& a : args) command += ' ' + quote(a);
-    const fs::path in = write("stdin.txt", input);
-    command += " <" + quote(in.string()) + " >" + quote((dir_ / "out").string()) + " 2>" +
-               quote((dir_ / "err").string());
-    Outcome r;
-    const int raw = std::system(command.c_str());
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = read_file(dir_ / "out");
-    r.err = read_file(dir_ / "err");
-    return r;
-  }
-
-  static std::string example(const std::string& name) {
-    return std::string(COLOURCONV_SOURCE_DIR) + "/examples/" + name;
-  }
-
-  fs::path dir_;
-};
 
 // Plain output as KEY → values.
 std::map<std::string, std::vector<std::string>> parse_plain(const std::string& text) {
@@ -523,7 +470,14 @@ TEST_F(Cli, ListNamesEverything) {
   EXPECT_EQ(j["illuminants"].get<std::vector<std::string>>(), illuminants);
   EXPECT_EQ(j["commands"].get<std::vector<std::string>>(),
             (std::vector<std::string>{"convert", "spectrum", "describe", "matrix", "delta-e",
-                                      "gamut", "list"}));
+                                      "gamut", "image", "list"}));
+  for (const char* format : {"RGB888", "BGR888", "RGB565", "INDEXED4", "RGBA32F"})
+    EXPECT_NE(std::find(v.at("pixel_formats").begin(), v.at("pixel_formats").end(), format),
+              v.at("pixel_formats").end())
+        << format;
+  EXPECT_NE(std::find(v.at("pixel_format_aliases").begin(), v.at("pixel_format_aliases").end(),
+                      "drm:ARGB8888=BGRA8888"),
+            v.at("pixel_format_aliases").end());
   for (const char* space :
        {"xyz", "lab", "oklch", "srgb", "display-p3", "srgb-linear", "cmyk", "hex"})
     EXPECT_NE(std::find(v.at("spaces").begin(), v.at("spaces").end(), space), v.at("spaces").end())

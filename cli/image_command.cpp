@@ -1,0 +1,376 @@
+// colourconv image IN OUT: read a frame buffer (an image file or a raw dump),
+// convert its colour space and pixel format, quantise it or map it to a
+// palette, cycle its palette, and write it (a file, a raw dump, numbered
+// frames or an animated GIF).
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <thread>
+
+#include "colourconv/fb/builtin_palettes.hpp"
+#include "colourconv/fb/colour_cycling.hpp"
+#include "colourconv/fb/convert.hpp"
+#include "colourconv/fb/io/gif_animation.hpp"
+#include "colourconv/fb/io/image_file.hpp"
+#include "colourconv/fb/io/raw.hpp"
+#include "colourconv/fb/palette_files.hpp"
+#include "colourconv/fb/quantise.hpp"
+#include "colourconv/models/rgb_space.hpp"
+#include "command.hpp"
+
+namespace colourconv::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace colourconv::fb;
+
+struct Options {
+  std::string in, out;
+  std::string to;      // RGB space
+  std::string format;  // output pixel format (and raw input's, without --in-format)
+  std::size_t stride = 0;
+  bool raw = false;
+  std::size_t width = 0, height = 0;
+  std::string in_format, scan = "linear", in_scan;
+  std::size_t in_stride = 0;
+  std::string in_palette;
+  std::string palette, palette_method = "kmeans", match = "oklab", save_palette;
+  std::vector<std::string> cycles;
+  std::int64_t frames = 0;
+  int delay = 10;
+  bool describe = false;
+  std::string luma = "space";
+  bool luma_encoded = false;
+  std::string adapt = "bradford";
+  int jpeg_quality = 95;
+  OutputOptions output;
+};
+
+bool is_raw_name(const std::string& path) {
+  const std::string ext = fs::path(path).extension().string();
+  return ext == ".raw" || ext == ".RAW" || ext == ".bin";
+}
+
+// "Working on it" on stderr, but only when stderr is a terminal and the work
+// has taken over a second: a bar when the fraction done is known, else the
+// time spent. Silent in pipes and scripts.
+class Progress {
+ public:
+  explicit Progress(std::string what) : what_(std::move(what)) {
+    if (!isatty(STDERR_FILENO)) return;
+    thread_ = std::thread([this] {
+      const auto start = std::chrono::steady_clock::now();
+      bool shown = false;
+      while (!done_.load()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (seconds < 1 || done_.load()) continue;
+        const double f = fraction_.load();
+        if (f >= 0) {
+          const int filled = static_cast<int>(f * 30);
+          std::fprintf(stderr, "\r%s [%s%s] %3d%%", what_.c_str(), std::string(filled, '#').c_str(),
+                       std::string(30 - filled, ' ').c_str(), static_cast<int>(f * 100));
+        } else {
+          std::fprintf(stderr, "\r%s ... %.1f s", what_.c_str(), seconds);
+        }
+        std::fflush(stderr);
+        shown = true;
+      }
+      if (shown) std::fprintf(stderr, "\r\033[K");
+    });
+  }
+  ~Progress() {
+    done_ = true;
+    if (thread_.joinable()) thread_.join();
+  }
+  void set(double fraction) { fraction_ = fraction; }
+
+ private:
+  std::string what_;
+  std::atomic<bool> done_{false};
+  std::atomic<double> fraction_{-1};
+  std::thread thread_;
+};
+
+Palette palette_by_name_or_file(const std::string& spec) {
+  if (Result<Palette> builtin = builtin_palette(spec)) return *builtin;
+  if (fs::exists(spec)) return take(read_palette_file(spec)).palette;
+  throw InputError("unknown palette '" + spec + "': expected a number of colours (1-256), a " +
+                   "built-in palette (" +
+                   fmt::format("{}", fmt::join(builtin_palette_names(), ", ")) +
+                   ") or a palette file (.gpl, .pal, .hex)");
+}
+
+LumaWeights luma_by_name(const std::string& name) {
+  if (name == "space") return LumaWeights::Space;
+  if (name == "rec601" || name == "601") return LumaWeights::Rec601;
+  if (name == "rec709" || name == "709") return LumaWeights::Rec709;
+  throw InputError("unknown luma weights '" + name + "': expected space, rec601 or rec709");
+}
+
+void describe(Report& r, const std::string& prefix, ConstImageView v, const std::string& file) {
+  r.text(prefix + "file", file);
+  r.text(prefix + "format", std::string(v.format().name));
+  r.counts(prefix + "size", {v.width(), v.height()});
+  r.count(prefix + "stride", v.stride());
+  r.count(prefix + "bytes", v.layout().size_bytes());
+  if (v.palette())
+    r.count(prefix + "palette", v.palette()->size());
+  else
+    r.undefined(prefix + "palette");
+  r.text(prefix + "space", v.space().name);
+}
+
+// Frame k's file name: out.png → out-0003.png.
+fs::path frame_name(const fs::path& out, std::int64_t k, std::int64_t frames) {
+  const int digits = std::max(4, static_cast<int>(std::to_string(frames - 1).size()));
+  return out.parent_path() /
+         fmt::format("{}-{:0{}}{}", out.stem().string(), k, digits, out.extension().string());
+}
+
+int run(const Options& o) {
+  const ConvertOptions convert_options = [&] {
+    ConvertOptions c;
+    c.luma = luma_by_name(o.luma);
+    c.luma_domain = o.luma_encoded ? LumaDomain::Encoded : LumaDomain::Linear;
+    c.adaptation = take(adaptation_method_by_name(o.adapt), "--adapt");
+    c.match = take(match_space_by_name(o.match), "--match");
+    return c;
+  }();
+
+  // Read.
+  Image image;
+  std::string in_detail;
+  const bool raw_in = o.raw || is_raw_name(o.in);
+  if (raw_in) {
+    if (o.width == 0 || o.height == 0)
+      throw InputError(o.in + ": a raw dump needs --width and --height");
+    const std::string name = !o.in_format.empty() ? o.in_format : o.format;
+    if (name.empty()) throw InputError(o.in + ": a raw dump needs --in-format (or --format)");
+    const PixelFormat format = take(pixel_format_by_name(name), "--in-format");
+    const std::size_t stride = o.in_stride != 0 ? o.in_stride : (is_raw_name(o.out) ? 0 : o.stride);
+    const ScanOrder order =
+        take(scan_order_by_name(o.in_scan.empty() ? "linear" : o.in_scan), "--in-scan");
+    const ImageLayout layout = take(make_layout(o.width, o.height, format, stride, order), o.in);
+    image = take(read_raw(o.in, layout));
+    if (format.is_indexed()) {
+      if (o.in_palette.empty())
+        throw InputError(o.in + ": an indexed raw dump needs --in-palette NAME|FILE");
+      image.set_palette(palette_by_name_or_file(o.in_palette));
+    }
+  } else {
+    ImageFile file = take(read_image(o.in));
+    image = std::move(file.image);
+    in_detail = file.space_detail;
+    for (const std::string& note : file.notes)
+      fmt::print(stderr, "colourconv: {}: {}\n", o.in, note);
+  }
+
+  Report report;
+  describe(report, o.out.empty() ? "" : "in_", std::as_const(image).view(), o.in);
+  if (o.out.empty()) {
+    if (!o.describe) throw InputError("image needs an output file (or --describe to describe IN)");
+    report.write(stdout, o.output);
+    return 0;
+  }
+
+  // The target space and format.
+  const RgbSpace space = o.to.empty() ? image.space() : take(rgb_space_by_name(o.to), "--to");
+  std::optional<Palette> palette;
+  std::optional<QuantiseQuality> quality;
+  if (!o.palette.empty()) {
+    // Colours are matched in the output's space.
+    Image in_space = image;
+    if (!o.to.empty()) {
+      in_space = take(Image::make(image.width(), image.height(),
+                                  image.format().has_alpha() ? formats::RGBA32F : formats::RGB32F));
+      in_space.set_space(space);
+      take(convert(std::as_const(image).view(), in_space.view(), convert_options));
+    }
+    const bool count =
+        !o.palette.empty() && o.palette.find_first_not_of("0123456789") == std::string::npos;
+    if (count) {
+      QuantiseOptions q;
+      q.colours = std::stoul(o.palette);
+      if (q.colours < 1 || q.colours > 256)
+        throw InputError("--palette " + o.palette + ": a palette has 1 to 256 colours");
+      q.method = take(quantise_method_by_name(o.palette_method), "--palette-method");
+      q.space = convert_options.match;
+      Progress progress("quantising");
+      Quantisation result = take(quantise(std::as_const(in_space).view(), q));
+      palette = result.palette;
+      quality = result.quality;
+    } else {
+      palette = palette_by_name_or_file(o.palette);
+    }
+    Progress progress("mapping to the palette");
+    Image mapped =
+        take(map_to_palette(std::as_const(in_space).view(), *palette, convert_options.match));
+    mapped.set_space(space);
+    image = std::move(mapped);
+  }
+
+  // --format names the raw input's format when --in-format does not.
+  const bool format_is_input = raw_in && o.in_format.empty();
+  PixelFormat format = image.format();
+  if (!o.format.empty() && !format_is_input)
+    format = take(pixel_format_by_name(o.format), "--format");
+  if (palette && !format.is_indexed()) format = formats::INDEXED8;
+  // A packed frame-buffer format read raw goes into a file as the nearest
+  // format files hold, unless --format asked for it.
+  if (!is_raw_name(o.out) && format.packing == Packing::Word &&
+      (o.format.empty() || format_is_input)) {
+    const bool deep = format.fields[0].bits > 8;
+    format = format.has_alpha() ? (deep ? formats::RGBA16161616 : formats::RGBA8888)
+                                : (deep ? formats::RGB161616 : formats::RGB888);
+  }
+
+  const bool raw_out = is_raw_name(o.out);
+  const ScanOrder out_order = take(scan_order_by_name(o.scan), "--scan");
+  Image out = take(Image::make(image.width(), image.height(), format, raw_out ? o.stride : 0,
+                               raw_out ? out_order : ScanOrder::linear()));
+  out.set_space(space);
+  if (palette)
+    out.set_palette(*palette);
+  else if (format.is_indexed() && image.palette())
+    out.set_palette(*image.palette());
+  {
+    Progress progress("converting");
+    take(convert(std::as_const(image).view(), out.view(), convert_options));
+  }
+
+  if (!o.save_palette.empty()) {
+    if (!out.palette()) throw InputError("--save-palette: the output has no palette");
+    PaletteFile file;
+    file.palette = *out.palette();
+    take(write_palette_file(o.save_palette, file), o.save_palette);
+  }
+
+  // Write: cycling frames, a raw dump, or a file.
+  if (!o.cycles.empty() || o.frames > 0) {
+    if (!out.palette()) throw InputError("--cycle needs an indexed output (give --palette)");
+    if (o.cycles.empty()) throw InputError("--frames needs --cycle START:END:STEPS");
+    std::vector<CycleSpec> specs;
+    for (const std::string& c : o.cycles) specs.push_back(take(cycle_spec_by_name(c), "--cycle"));
+    const std::int64_t frames = o.frames > 0 ? o.frames : 1;
+    std::vector<Palette> palettes;
+    for (std::int64_t k = 0; k < frames; ++k)
+      palettes.push_back(take(cycle_frame(*out.palette(), specs, k), "--cycle"));
+    if (fs::path(o.out).extension() == ".gif") {
+      take(write_gif_animation(o.out, std::as_const(out).view(), palettes, o.delay));
+    } else {
+      Progress progress("writing frames");
+      for (std::int64_t k = 0; k < frames; ++k) {
+        progress.set(static_cast<double>(k) / static_cast<double>(frames));
+        out.set_palette(palettes[static_cast<std::size_t>(k)]);
+        WriteOptions w;
+        w.convert = convert_options;
+        take(write_image(frame_name(o.out, k, frames), std::as_const(out).view(), w));
+      }
+    }
+    report.count("frames", static_cast<std::uint64_t>(frames));
+  } else if (raw_out) {
+    take(write_raw(o.out, std::as_const(out).view()));
+  } else {
+    WriteOptions w;
+    w.convert = convert_options;
+    w.jpeg_quality = o.jpeg_quality;
+    const WriteReport written = take(write_image(o.out, std::as_const(out).view(), w));
+    if (written.converted) {
+      report.text("stored_as", std::string(written.format.name));
+    }
+    report.text("space_tag", written.space_tag);
+  }
+  describe(report, "out_", std::as_const(out).view(), o.out);
+  if (quality) {
+    report.number("mean_delta_e_2000", quality->mean_delta_E_2000);
+    report.number("p95_delta_e_2000", quality->p95_delta_E_2000);
+  }
+  if (o.describe || o.output.json) report.write(stdout, o.output);
+  return 0;
+}
+
+}  // namespace
+
+Command image_command() {
+  return {
+      "image", "Convert frame buffers and image files: spaces, pixel formats, palettes, cycling",
+      [](CLI::App& app) -> Action {
+        auto o = std::make_shared<Options>();
+        app.add_option("IN", o->in, "Input image file, or a raw dump (.raw, or --raw)")->required();
+        app.add_option("OUT", o->out,
+                       "Output: an image file (.png .tif .jpg .exr .bmp .tga), a raw dump (.raw), "
+                       "or with --cycle numbered frames / an animated .gif");
+        app.add_option("--to", o->to, "Convert to this RGB space (default: keep the input's)")
+            ->option_text("SPACE");
+        app.add_option("--format", o->format,
+                       "Pixel format of the output (colourconv list: pixel_formats); for a raw "
+                       "input without --in-format, the input's")
+            ->option_text("FORMAT");
+        app.add_option("--stride", o->stride,
+                       "Row stride in bytes of a raw output (default: tight)")
+            ->option_text("BYTES");
+        app.add_option("--scan", o->scan,
+                       "Row order of a raw output: linear, interleave:N, zx-spectrum")
+            ->option_text("ORDER");
+        app.add_flag("--raw", o->raw,
+                     "IN is a raw dump, described by --width --height --in-format");
+        app.add_option("--width", o->width, "Width of a raw input")->option_text("PIXELS");
+        app.add_option("--height", o->height, "Height of a raw input")->option_text("PIXELS");
+        app.add_option("--in-format", o->in_format, "Pixel format of a raw input")
+            ->option_text("FORMAT");
+        app.add_option("--in-stride", o->in_stride, "Row stride of a raw input (default: tight)")
+            ->option_text("BYTES");
+        app.add_option("--in-scan", o->in_scan, "Row order of a raw input")->option_text("ORDER");
+        app.add_option("--in-palette", o->in_palette, "Palette of an indexed raw input")
+            ->option_text("NAME|FILE");
+        app.add_option("--palette", o->palette,
+                       "Quantise to N colours, or map to a built-in palette or a palette file")
+            ->option_text("N|NAME|FILE");
+        app.add_option("--palette-method", o->palette_method,
+                       "Quantiser: median-cut, octree or kmeans (default)")
+            ->option_text("METHOD");
+        app.add_option("--match", o->match, "Perceptual space for palettes: oklab (default) or lab")
+            ->option_text("SPACE");
+        app.add_option("--save-palette", o->save_palette, "Write the palette (.gpl, .pal, .hex)")
+            ->option_text("FILE");
+        app.add_option("--cycle", o->cycles,
+                       "Rotate CLUT entries START..END by STEPS a frame (repeatable)")
+            ->option_text("START:END:STEPS");
+        app.add_option("--frames", o->frames, "Frames of colour cycling to render")
+            ->option_text("N");
+        app.add_option("--delay", o->delay, "GIF frame delay in centiseconds (default 10)")
+            ->option_text("CS");
+        app.add_option("--luma", o->luma,
+                       "Weights for colour to grey: space (default), rec601, rec709")
+            ->option_text("WEIGHTS");
+        app.add_flag("--luma-encoded", o->luma_encoded,
+                     "Apply the luma weights to encoded values (video Y') instead of linear light");
+        app.add_option("--adapt", o->adapt,
+                       "Chromatic adaptation between whites (default bradford)")
+            ->option_text("METHOD");
+        app.add_option("--jpeg-quality", o->jpeg_quality, "JPEG quality 1-100 (default 95)")
+            ->check(CLI::Range(1, 100));
+        app.add_flag("--describe", o->describe,
+                     "Print format, size, stride, bytes, palette size and space (of IN alone "
+                     "when OUT is not given)");
+        add_output_options(app, o->output);
+        app.footer(
+            "Examples:\n"
+            "  colourconv image photo.png out.png --to display-p3\n"
+            "  colourconv image photo.png fb.raw --format RGB565 --stride 1024\n"
+            "  colourconv image fb.raw out.png --raw --width 320 --height 240 --in-format RGB565\n"
+            "  colourconv image photo.png out.png --palette 16 --save-palette out.gpl\n"
+            "  colourconv image ocean.png waves.gif --palette ocean.gpl --cycle 2:5:1 --frames 4\n"
+            "Writes go to a temporary file renamed into place: an error leaves no output.");
+        return [o] { return run(*o); };
+      }};
+}
+
+}  // namespace colourconv::cli
