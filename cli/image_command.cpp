@@ -174,6 +174,7 @@ int run(const Options& o) {
 
   Report report;
   describe(report, o.out.empty() ? "" : "in_", std::as_const(image).view(), o.in);
+  if (!in_detail.empty()) report.text(o.out.empty() ? "space_from" : "in_space_from", in_detail);
   if (o.out.empty()) {
     if (!o.describe) throw InputError("image needs an output file (or --describe to describe IN)");
     report.write(stdout, o.output);
@@ -185,33 +186,34 @@ int run(const Options& o) {
   std::optional<Palette> palette;
   std::optional<QuantiseQuality> quality;
   if (!o.palette.empty()) {
-    // Colours are matched in the output's space.
-    Image in_space = image;
+    // Colours are matched in the output's space: with --to, in a float copy
+    // converted to it first.
+    ConstImageView in_space = std::as_const(image).view();
+    Image converted;
     if (!o.to.empty()) {
-      in_space = take(Image::make(image.width(), image.height(),
-                                  image.format().has_alpha() ? formats::RGBA32F : formats::RGB32F));
-      in_space.set_space(space);
-      take(convert(std::as_const(image).view(), in_space.view(), convert_options));
+      converted =
+          take(Image::make(image.width(), image.height(),
+                           image.format().has_alpha() ? formats::RGBA32F : formats::RGB32F));
+      converted.set_space(space);
+      take(convert(in_space, converted.view(), convert_options));
+      in_space = std::as_const(converted).view();
     }
-    const bool count =
-        !o.palette.empty() && o.palette.find_first_not_of("0123456789") == std::string::npos;
-    if (count) {
+    if (o.palette.find_first_not_of("0123456789") == std::string::npos) {
       QuantiseOptions q;
-      q.colours = std::stoul(o.palette);
-      if (q.colours < 1 || q.colours > 256)
+      if (o.palette.size() > 3 || std::stoul(o.palette) < 1 || std::stoul(o.palette) > 256)
         throw InputError("--palette " + o.palette + ": a palette has 1 to 256 colours");
+      q.colours = std::stoul(o.palette);
       q.method = take(quantise_method_by_name(o.palette_method), "--palette-method");
       q.space = convert_options.match;
       Progress progress("quantising");
-      Quantisation result = take(quantise(std::as_const(in_space).view(), q));
+      Quantisation result = take(quantise(in_space, q));
       palette = result.palette;
       quality = result.quality;
     } else {
       palette = palette_by_name_or_file(o.palette);
     }
     Progress progress("mapping to the palette");
-    Image mapped =
-        take(map_to_palette(std::as_const(in_space).view(), *palette, convert_options.match));
+    Image mapped = take(map_to_palette(in_space, *palette, convert_options.match));
     mapped.set_space(space);
     image = std::move(mapped);
   }
