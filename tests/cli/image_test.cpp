@@ -69,6 +69,60 @@ TEST_F(Image, WritesARawDumpWithItsStrideAndReadsItBack) {
   EXPECT_EQ(static_cast<unsigned char>(bytes[3]), 8);
 }
 
+// Rows stored interleaved come back in display order when read with the same
+// scan order; an indexed dump reads with its palette.
+TEST_F(Image, ScanOrdersAndIndexedDumpsRoundTrip) {
+  const fs::path in = ppm();
+  ASSERT_EQ(run({"image", in.string(), (dir_ / "tight.raw").string()}).status, 0);
+  ASSERT_EQ(
+      run({"image", in.string(), (dir_ / "woven.raw").string(), "--scan", "interleave:2"}).status,
+      0);
+  const std::string tight = read_file(dir_ / "tight.raw"), woven = read_file(dir_ / "woven.raw");
+  ASSERT_EQ(tight.size(), 24u * 16 * 3);
+  ASSERT_EQ(woven.size(), tight.size());
+  // Stored row 1 is display row 2 (rows 0, 2, 4, … first).
+  EXPECT_EQ(woven.substr(72, 72), tight.substr(2 * 72, 72));
+  const Outcome back =
+      run({"image", (dir_ / "woven.raw").string(), (dir_ / "back.raw").string(), "--raw", "--width",
+           "24", "--height", "16", "--in-format", "RGB888", "--in-scan", "interleave:2"});
+  ASSERT_EQ(back.status, 0) << back.err;
+  EXPECT_EQ(read_file(dir_ / "back.raw"), tight);
+
+  const Outcome indexed = run({"image", in.string(), (dir_ / "i.raw").string(), "--palette",
+                               "vga16", "--format", "INDEXED4"});
+  ASSERT_EQ(indexed.status, 0) << indexed.err;
+  EXPECT_EQ(fs::file_size(dir_ / "i.raw"), 12u * 16);
+  const Outcome no_palette = run({"image", (dir_ / "i.raw").string(), (dir_ / "i.png").string(),
+                                  "--width", "24", "--height", "16", "--in-format", "INDEXED4"});
+  EXPECT_EQ(no_palette.status, 2);
+  EXPECT_NE(no_palette.err.find("--in-palette"), std::string::npos) << no_palette.err;
+  const Outcome with_palette =
+      run({"image", (dir_ / "i.raw").string(), (dir_ / "i.png").string(), "--width", "24",
+           "--height", "16", "--in-format", "INDEXED4", "--in-palette", "vga16", "--json"});
+  ASSERT_EQ(with_palette.status, 0) << with_palette.err;
+  EXPECT_EQ(json(with_palette)["out_palette"], 16);
+}
+
+// Colour to grey: luminance in linear light by default; --luma rec601
+// --luma-encoded is video Y' = 0.299 R' + 0.587 G' + 0.114 B' (ITU-T H.273,
+// MatrixCoefficients 5/6).
+TEST_F(Image, GreyFromColourFollowsTheLumaOptions) {
+  const fs::path in = ppm();
+  ASSERT_EQ(run({"image", in.string(), (dir_ / "y.raw").string(), "--format", "GREY8", "--luma",
+                 "rec601", "--luma-encoded"})
+                .status,
+            0);
+  const std::string y = read_file(dir_ / "y.raw");
+  ASSERT_EQ(y.size(), 24u * 16);
+  // Pixel (23, 15): R' 230, G' 200, B' 180.
+  EXPECT_EQ(static_cast<unsigned char>(y[15 * 24 + 23]),
+            static_cast<unsigned char>(0.299 * 230 + 0.587 * 200 + 0.114 * 180 + 0.5));
+  EXPECT_EQ(run({"image", in.string(), (dir_ / "z.raw").string(), "--format", "GREY8", "--luma",
+                 "rec2100"})
+                .status,
+            2);
+}
+
 TEST_F(Image, QuantisesSavesThePaletteAndReportsQuality) {
   const Outcome r =
       run({"image", ppm().string(), (dir_ / "q.png").string(), "--palette", "8", "--palette-method",
