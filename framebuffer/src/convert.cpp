@@ -117,6 +117,12 @@ Error bad_index(std::uint32_t index, std::size_t x, std::size_t y, std::size_t s
 
 // --- the canonical rows ------------------------------------------------------------
 
+// The fields that give R, G and B: grey's one field three times over.
+std::array<const ChannelField*, 3> colour_fields(const PixelFormat& f) noexcept {
+  if (f.is_grey()) return {f.field(Channel::Grey), f.field(Channel::Grey), f.field(Channel::Grey)};
+  return {f.field(Channel::R), f.field(Channel::G), f.field(Channel::B)};
+}
+
 // Integers: each pixel's R, G, B, A codes, at the source's bits per channel
 // (grey in all three; a missing alpha is the 1-bit code 1, i.e. opaque).
 struct IntegerRow {
@@ -141,10 +147,7 @@ Result<bool> decode_integers(const ConstImageView& src, std::size_t y, IntegerRo
     return true;
   }
   const ChannelField* alpha = f.field(Channel::A);
-  const ChannelField* fields[4] = {f.is_grey() ? f.field(Channel::Grey) : f.field(Channel::R),
-                                   f.is_grey() ? f.field(Channel::Grey) : f.field(Channel::G),
-                                   f.is_grey() ? f.field(Channel::Grey) : f.field(Channel::B),
-                                   alpha};
+  const std::array<const ChannelField*, 3> fields = colour_fields(f);
   for (int i = 0; i < 3; ++i) out.bits[i] = fields[i]->bits;
   out.bits[kA] = alpha ? alpha->bits : 1;
   for (std::size_t x = 0; x < w; ++x) {
@@ -188,9 +191,7 @@ Result<bool> decode_floats(const ConstImageView& src, std::size_t y, std::vector
     return true;
   }
   const ChannelField* alpha = f.field(Channel::A);
-  const ChannelField* fields[3] = {f.is_grey() ? f.field(Channel::Grey) : f.field(Channel::R),
-                                   f.is_grey() ? f.field(Channel::Grey) : f.field(Channel::G),
-                                   f.is_grey() ? f.field(Channel::Grey) : f.field(Channel::B)};
+  const std::array<const ChannelField*, 3> fields = colour_fields(f);
   const auto sample = [&](std::size_t x, const ChannelField& c) {
     return f.is_float() ? read_float(f, row, x, c) : code_to_float(read_code(f, row, x, c), c.bits);
   };
