@@ -28,6 +28,7 @@ struct Options {
   bool linear = false, encoded = false;
   std::string colour;
   bool describe = false;
+  unsigned threads = 0;  // 0: every core
   OutputOptions output;
 };
 
@@ -114,6 +115,7 @@ int run(const Options& o) {
     throw InputError("--offset places a foreground image: a --colour covers all of BG");
   options.opacity = parse_opacity(o.opacity);
   options.domain = o.linear ? CompositeDomain::Linear : CompositeDomain::Encoded;
+  options.convert.threads = o.threads;
   const std::optional<RgbaF> colour =
       with_colour ? std::optional<RgbaF>(parse_colour(o.colour)) : std::nullopt;
   const std::string& bg_name = o.files[with_colour ? 0 : 1];
@@ -140,6 +142,7 @@ int run(const Options& o) {
          : take(composite(*colour, bg.image.view(), options));
 
   WriteOptions w;
+  w.convert.threads = o.threads;
   const WriteReport written = take(write_image(out_name, std::as_const(bg.image).view(), w));
 
   report.text("op", std::string(composite_operator_name(options.op)));
@@ -223,6 +226,10 @@ Command composite_command() {
                        "Composite a single colour over all of BG instead of an FG image: "
                        "straight R,G,B[,A] from 0 to 1 in BG's space, or #rrggbb[aa]")
             ->option_text("COLOUR");
+        app.add_option("--threads", o->threads,
+                       "Worker threads: 0 = every core (the default), 1 = this thread only; "
+                       "the output is the same for every count")
+            ->option_text("N");
         app.add_flag("--describe", o->describe,
                      "Print the inputs, the operator, the overlap and the output");
         add_output_options(app, o->output);

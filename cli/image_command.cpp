@@ -46,6 +46,7 @@ struct Options {
   std::size_t width = 0, height = 0;
   std::string in_format, scan = "linear", in_scan;
   std::size_t in_stride = 0;
+  unsigned threads = 0;  // 0: every core
   std::string in_palette;
   std::string palette, palette_method = "kmeans", match, save_palette;  // match "": the default
   std::vector<std::string> cycles;
@@ -309,6 +310,7 @@ int run(const Options& o) {
     c.match = o.match.empty() || rgb_match ? MatchSpace::OKLab
                                            : take(match_space_by_name(o.match), "--match");
     c.zero_alpha = o.keep_emissive ? ZeroAlpha::KeepEmissive : ZeroAlpha::Clear;
+    c.threads = o.threads;
     return c;
   }();
 
@@ -650,6 +652,10 @@ Command image_command() {
                            "With --dither and --json: the blur (px) of the reported quality, "
                            "default 1; about a screen's cell size to judge halftones")
                 ->option_text("S");
+        app.add_option("--threads", o->threads,
+                       "Worker threads for the pixel work: 0 = every core (the default), 1 = "
+                       "this thread only; the output is the same for every count")
+            ->option_text("N");
         app.add_flag("--describe", o->describe,
                      "Print format, size, stride, bytes, palette size and space (of IN alone "
                      "when OUT is not given)");

@@ -5,6 +5,11 @@ target_include_directories(colourconv_framebuffer
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(colourconv_framebuffer PUBLIC colourconv::colour colourconv_options)
+
+# Pixel plans run strips of rows on oneTBB's workers (pipeline.hpp), which
+# share one pool with a host application that uses oneTBB itself.
+find_package(TBB REQUIRED)
+target_link_libraries(colourconv_framebuffer PRIVATE TBB::tbb)
 set_target_properties(colourconv_framebuffer PROPERTIES OUTPUT_NAME colourconv-framebuffer)
 
 # The I/O module (src/io/): image files through OpenImageIO, palette PNGs

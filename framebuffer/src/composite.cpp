@@ -7,10 +7,14 @@
 #include <cstring>
 #include <functional>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <type_traits>
+#include <utility>
 
 #include "colourconv/fb/sample_rules.hpp"
 #include "detail/composite_src_over.hpp"
+#include "detail/strips.hpp"
 
 namespace colourconv::fb {
 
@@ -53,11 +57,6 @@ bool overlap_in_memory(const ConstImageView& a, const ConstImageView& b) {
   const std::byte *a0 = a.data(), *b0 = b.data();
   const std::size_t an = a.layout().size_bytes(), bn = b.layout().size_bytes();
   return std::less<>{}(a0, b0 + bn) && std::less<>{}(b0, a0 + an);
-}
-
-bool same_space(const RgbSpace& a, const RgbSpace& b) {
-  return a.red == b.red && a.green == b.green && a.blue == b.blue && a.white == b.white &&
-         a.transfer == b.transfer;
 }
 
 // Formats whose every channel has at most 8 bits (palettes hold 8-bit
@@ -236,44 +235,77 @@ Result<CompositeReport> general(const ForegroundRows<T>& fg_rows, ImageView bg,
   const TransferFunction* linear =
       o.domain == CompositeDomain::Linear ? &bg.space().transfer : nullptr;
   const Segment s = segment(bf, area.x, area.width);
-  std::vector<T> fg(4 * area.width), in(4 * s.pixels), out(4 * s.pixels);
-  std::vector<std::byte> encoded(row_bytes(bf, s.pixels));
-  std::vector<bool> keep(s.pixels);
-  ConvertOptions convert_options = o.convert;
-  for (std::size_t y = area.y; y < area.y + area.height; ++y) {
-    Result<bool> got = fg_rows(y, fg);
+  // The plans into the working form and back, built once for every row.
+  const ImageDescription bg_end = ImageDescription::of(bg), working{in_format, bg.space(), nullptr};
+  Result<Pipeline> decode = Pipeline::make(bg_end, working, o.convert);
+  if (!decode) return decode.error();
+  Result<Pipeline> encode = Pipeline::make(working, bg_end, o.convert);
+  if (!encode) return encode.error();
+  const RunOptions one_thread{1, nullptr};
+
+  // One row: false, and `error` set, where a conversion fails.
+  struct Buffers {
+    std::vector<T> fg, in, out;
+    std::vector<std::byte> encoded;
+    std::vector<bool> keep;
+  };
+  const auto composite_one_row = [&](std::size_t y, Buffers& b) -> Result<bool> {
+    Result<bool> got = fg_rows(y, b.fg);
     if (!got) return got.error();
 
     Result<ConstImageView> bg_row =
         row_view<const std::byte>(bg.row(y), bf, s, bg.space(), bg.palette());
     if (!bg_row) return bg_row.error();
     Result<ImageView> in_view =
-        row_view(as_bytes(in).data(), in_format, {0, 0, s.pixels}, bg.space(), nullptr);
+        row_view(as_bytes(b.in).data(), in_format, {0, 0, s.pixels}, bg.space(), nullptr);
     if (!in_view) return in_view.error();
-    Result<ConvertReport> decoded = convert(*bg_row, *in_view, convert_options);
+    Result<ConvertReport> decoded = convert(*decode, *bg_row, *in_view, one_thread);
     if (!decoded) return decoded.error();
-    to_working(std::span<T>(in), bg_pre, linear);
+    to_working(std::span<T>(b.in), bg_pre, linear);
 
-    out = in;
-    composite_row(o.op, fg, std::span<T>(out).subspan(4 * s.first));
+    b.out = b.in;
+    composite_row(o.op, b.fg, std::span<T>(b.out).subspan(4 * s.first));
     bool any = false;
     for (std::size_t i = s.first; i < s.pixels; ++i) {
-      keep[i] = std::equal(&out[4 * i], &out[4 * i + 4], &in[4 * i]);
-      any = any || !keep[i];
+      b.keep[i] = std::equal(&b.out[4 * i], &b.out[4 * i + 4], &b.in[4 * i]);
+      any = any || !b.keep[i];
     }
-    if (!any) continue;
+    if (!any) return true;
 
-    from_working(std::span<T>(out), bg_pre, linear);
+    from_working(std::span<T>(b.out), bg_pre, linear);
     Result<ImageView> out_view =
-        row_view(as_bytes(out).data(), in_format, {0, 0, s.pixels}, bg.space(), nullptr);
+        row_view(as_bytes(b.out).data(), in_format, {0, 0, s.pixels}, bg.space(), nullptr);
     Result<ImageView> encoded_view =
-        row_view(encoded.data(), bf, {0, 0, s.pixels}, bg.space(), bg.palette());
+        row_view(b.encoded.data(), bf, {0, 0, s.pixels}, bg.space(), bg.palette());
     if (!out_view) return out_view.error();
     if (!encoded_view) return encoded_view.error();
-    Result<ConvertReport> written = convert(*out_view, *encoded_view, convert_options);
+    Result<ConvertReport> written = convert(*encode, *out_view, *encoded_view, one_thread);
     if (!written) return written.error();
-    copy_changed(bf, encoded.data(), bg.row(y), s, keep);
-  }
+    copy_changed(bf, b.encoded.data(), bg.row(y), s, b.keep);
+    return true;
+  };
+
+  // Rows are independent: strips of them run on the workers, and a failure
+  // is reported for the first failing row, whatever the thread count.
+  const std::size_t rows_per_strip = detail::strip_rows(s.pixels);
+  const std::size_t strips = (area.height + rows_per_strip - 1) / rows_per_strip;
+  std::mutex failure_mutex;
+  std::optional<std::pair<std::size_t, Error>> failure;
+  detail::run_strips(strips, o.convert.threads, [&](std::size_t begin, std::size_t end) {
+    Buffers b{std::vector<T>(4 * area.width), std::vector<T>(4 * s.pixels),
+              std::vector<T>(4 * s.pixels), std::vector<std::byte>(row_bytes(bf, s.pixels)),
+              std::vector<bool>(s.pixels)};
+    const std::size_t first = area.y + begin * rows_per_strip,
+                      last = std::min(area.y + area.height, area.y + end * rows_per_strip);
+    for (std::size_t y = first; y < last; ++y) {
+      Result<bool> done = composite_one_row(y, b);
+      if (done) continue;
+      const std::lock_guard lock(failure_mutex);
+      if (!failure || y < failure->first) failure.emplace(y, done.error());
+      return;
+    }
+  });
+  if (failure) return failure->second;
   CompositeReport report = area;
   report.path = std::string(Working<T>::name);
   return report;
@@ -289,20 +321,25 @@ ForegroundRows<T> image_rows(const ConstImageView& fg, const ImageView& bg, std:
   const Segment s = segment(ff, fx, w);
   const TransferFunction* linear =
       o.domain == CompositeDomain::Linear ? &bg.space().transfer : nullptr;
-  auto buffer = std::make_shared<std::vector<T>>(4 * s.pixels);
   const RgbSpace space = bg.space();
+  const PixelFormat& working = fg_pre ? Working<T>::pre : Working<T>::straight;
+  // Built once for every row; a failure is reported by the first row.
+  Result<Pipeline> plan =
+      Pipeline::make(ImageDescription::of(fg), {working, space, nullptr}, o.convert);
   return [=](std::size_t y, std::span<T> out) -> Result<bool> {
+    if (!plan) return plan.error();
     const std::size_t fy = y + fy_minus_y0;
     Result<ConstImageView> fg_row =
         row_view<const std::byte>(fg.row(fy), ff, s, fg.space(), fg.palette());
     if (!fg_row) return fg_row.error();
-    const PixelFormat& working = fg_pre ? Working<T>::pre : Working<T>::straight;
+    // Called from several workers at once: each call has its own row.
+    std::vector<T> buffer(4 * s.pixels);
     Result<ImageView> view =
-        row_view(as_bytes(*buffer).data(), working, {0, 0, s.pixels}, space, nullptr);
+        row_view(as_bytes(buffer).data(), working, {0, 0, s.pixels}, space, nullptr);
     if (!view) return view.error();
-    Result<ConvertReport> done = convert(*fg_row, *view, o.convert);
+    Result<ConvertReport> done = convert(*plan, *fg_row, *view, {1, nullptr});
     if (!done) return done.error();
-    const std::span<T> pixels = std::span<T>(*buffer).subspan(4 * s.first);
+    const std::span<T> pixels = std::span<T>(buffer).subspan(4 * s.first);
     to_working(pixels, fg_pre, linear);
     apply_opacity(pixels, o.opacity);
     std::copy(pixels.begin(), pixels.end(), out.begin());
@@ -435,11 +472,16 @@ Result<CompositeReport> composite(ConstImageView fg, ImageView bg, const Composi
 
   const bool encoded = o.domain == CompositeDomain::Encoded || bg.space().transfer.is_linear();
   if (o.fast_paths && o.op == CompositeOperator::SrcOver && o.opacity == 1 && encoded &&
-      same_space(fg.space(), bg.space())) {
+      same_encoding(fg.space(), bg.space())) {
     if (const auto fast = detail::find_src_over_kernel(fg.format(), bg.format(), o.simd)) {
-      for (std::size_t y = 0; y < sy.length; ++y)
-        fast->kernel(fg.row(sy.fg_first + y) + 4 * sx.fg_first,
-                     bg.row(sy.bg_first + y) + 4 * sx.bg_first, sx.length);
+      const std::size_t rows_per_strip = detail::strip_rows(sx.length);
+      const std::size_t strips = (sy.length + rows_per_strip - 1) / rows_per_strip;
+      detail::run_strips(strips, o.convert.threads, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t y = begin * rows_per_strip; y < std::min(sy.length, end * rows_per_strip);
+             ++y)
+          fast->kernel(fg.row(sy.fg_first + y) + 4 * sx.fg_first,
+                       bg.row(sy.bg_first + y) + 4 * sx.bg_first, sx.length);
+      });
       area.path = fast->name;
       return area;
     }

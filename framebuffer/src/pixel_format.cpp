@@ -4,21 +4,15 @@
 #include <cctype>
 #include <limits>
 
+#include "detail/format_table.hpp"
+
 namespace colourconv::fb {
 
 namespace {
 
 using namespace formats;
 
-constexpr PixelFormat kFormats[] = {
-    GREY1,        GREY2,        GREY4,        GREY8,     GREY16,       GREYA88,
-    GREYA1616,    GREY32F,      INDEXED1,     INDEXED2,  INDEXED4,     INDEXED8,
-    RGB888,       BGR888,       RGBA8888,     BGRA8888,  ARGB8888,     ABGR8888,
-    RGBA8888_PRE, BGRA8888_PRE, ARGB8888_PRE, RGBX8888,  BGRX8888,     XRGB8888,
-    RGB565,       BGR565,       RGBA5551,     ARGB1555,  RGBA4444,     ARGB4444,
-    RGBA1010102,  ARGB2101010,  ABGR2101010,  RGB161616, RGBA16161616, RGBA16161616_PRE,
-    RGB16F,       RGBA16F,      RGBA16F_PRE,  RGB32F,    RGBA32F,      RGBA32F_PRE,
-};
+constexpr const auto& kFormats = detail::kBuiltinFormats;
 
 // DRM (drm_fourcc.h: "[31:0] A:R:G:B 8:8:8:8 little endian") and SDL's packed
 // formats (SDL_pixels.h, SDL_PACKEDORDER_*) name a little-endian word from its

@@ -326,11 +326,9 @@ bool over_device_rgb(SpaceKind k) noexcept {
 // adaptations there and back cancel) and the same transfer function, decoded
 // and re-encoded exactly. The camera OETFs' two segments do not meet
 // (transfer.hpp), so encode(decode(v)) moves v inside the gap: kept.
-bool same_encoding(const RgbSpace& a, const RgbSpace& b) noexcept {
+bool round_trip_is_identity(const RgbSpace& a, const RgbSpace& b) noexcept {
   const TransferKind t = a.transfer.kind();
-  return a.red == b.red && a.green == b.green && a.blue == b.blue && a.white == b.white &&
-         a.transfer == b.transfer && t != TransferKind::rec709_OETF &&
-         t != TransferKind::rec2020_OETF;
+  return same_encoding(a, b) && t != TransferKind::rec709_OETF && t != TransferKind::rec2020_OETF;
 }
 
 }  // namespace
@@ -347,7 +345,7 @@ Result<Transform> Transform::make(const ColourSpace& from, const ColourSpace& to
       (from.kind != SpaceKind::RGB || to.kind != SpaceKind::RGB) &&
       !(to.kind == SpaceKind::CMYK && options.cmyk.ink_limit_percent)) {
     t.compiled_ = t.device_ = true;
-    t.same_rgb_ = same_encoding(from.rgb, to.rgb);
+    t.same_rgb_ = round_trip_is_identity(from.rgb, to.rgb);
     const Matrix3 m = XYZ_to_RGB_matrix(to.rgb, options.white, options.adaptation) *
                       RGB_to_XYZ_matrix(from.rgb, options.white, options.adaptation);
     for (int i = 0; i < 3; ++i)

@@ -6,14 +6,9 @@
 
 namespace colourconv::fb::detail {
 
-bool same_space(const RgbSpace& a, const RgbSpace& b) noexcept {
-  return a.red == b.red && a.green == b.green && a.blue == b.blue && a.white == b.white &&
-         a.transfer == b.transfer;
-}
-
 Result<Rgb888> to_rgb888(ConstImageView src, const RgbSpace& space) {
   Rgb888 out;
-  if (src.format() == formats::RGB888 && same_space(src.space(), space)) {
+  if (src.format() == formats::RGB888 && same_encoding(src.space(), space)) {
     out.view = src;
     return out;
   }

@@ -12,8 +12,6 @@
 
 namespace colourconv::fb::detail {
 
-bool same_space(const RgbSpace& a, const RgbSpace& b) noexcept;
-
 // `view` is RGB888 in `space`: the source itself when it already is, else a
 // converted copy held in `storage`.
 struct Rgb888 {

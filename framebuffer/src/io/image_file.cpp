@@ -396,7 +396,7 @@ Result<WriteReport> write_image(const std::filesystem::path& path, ConstImageVie
   if (type == FileType::OpenEXR) {
     if (!space.transfer.is_linear()) space = io_detail::linear_form(space);
   } else if ((type == FileType::BMP || type == FileType::TGA) && options.tag_space &&
-             !io_detail::same_colorimetry(space, sRGB_space())) {
+             !same_encoding(space, sRGB_space())) {
     if (!io_detail::same_primaries(space, sRGB_space()))
       return Error{prefix(path) + std::string(file_type_name(type)) +
                    " files cannot record a colour space, and " + space.name +
@@ -410,7 +410,7 @@ Result<WriteReport> write_image(const std::filesystem::path& path, ConstImageVie
   report.format = *target;
   std::optional<Image> converted;
   ConstImageView pixels = image;
-  if (!(*target == source) || !io_detail::same_colorimetry(space, image.space())) {
+  if (!(*target == source) || !same_encoding(space, image.space())) {
     Result<Image> dst = Image::make(image.width(), image.height(), *target);
     if (!dst) return Error{prefix(path) + dst.error().message};
     dst->set_space(space);
@@ -428,7 +428,7 @@ Result<WriteReport> write_image(const std::filesystem::path& path, ConstImageVie
   oiio.jpeg_quality = options.jpeg_quality;
   report.space_tag = "none";
   if (options.tag_space) {
-    const bool srgb = io_detail::same_colorimetry(space, sRGB_space());
+    const bool srgb = same_encoding(space, sRGB_space());
     if (type == FileType::PNG && srgb) {
       png_tag.srgb = true;
       report.space_tag = "sRGB chunk";

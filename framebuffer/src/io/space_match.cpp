@@ -174,8 +174,4 @@ bool same_primaries(const RgbSpace& a, const RgbSpace& b) {
   return a.red == b.red && a.green == b.green && a.blue == b.blue && a.white == b.white;
 }
 
-bool same_colorimetry(const RgbSpace& a, const RgbSpace& b) {
-  return same_primaries(a, b) && a.transfer == b.transfer;
-}
-
 }  // namespace colourconv::fb::io_detail

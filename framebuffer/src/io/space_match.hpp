@@ -52,7 +52,6 @@ std::string custom_space_name(const xy& red, const xy& green, const xy& blue, co
 // function, named NAME-linear for a built-in.
 RgbSpace linear_form(const RgbSpace& space);
 
-bool same_colorimetry(const RgbSpace& a, const RgbSpace& b);  // primaries, white, transfer
-bool same_primaries(const RgbSpace& a, const RgbSpace& b);    // primaries and white
+bool same_primaries(const RgbSpace& a, const RgbSpace& b);  // primaries and white
 
 }  // namespace colourconv::fb::io_detail

@@ -47,6 +47,13 @@ struct RgbSpace {
 
 const RgbSpace& sRGB_space();
 
+// Whether values encoded in `a` are the same colours in `b`: equal
+// primaries, white and transfer function (the names may differ).
+inline bool same_encoding(const RgbSpace& a, const RgbSpace& b) noexcept {
+  return a.red == b.red && a.green == b.green && a.blue == b.blue && a.white == b.white &&
+         a.transfer == b.transfer;
+}
+
 // A built-in space, its `-linear` form, or a custom monitor
 // `rgb:xr,yr,xg,yg,xb,yb,WHITE[,TRANSFER]` where WHITE is a name (D65, D50,
 // C, E, …) or two more numbers xw,yw, and TRANSFER a transfer-function name

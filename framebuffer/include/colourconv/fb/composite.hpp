@@ -240,7 +240,9 @@ struct CompositeOptions {
   std::ptrdiff_t x = 0, y = 0;  // where the foreground's top-left pixel lands on bg
   double opacity = 1;           // multiplier of the foreground, 0–1
   CompositeDomain domain = CompositeDomain::Encoded;
-  ConvertOptions convert;  // for a foreground in another space (adaptation)
+  ConvertOptions convert;  // for a foreground in another space (adaptation); its
+                           // threads: the workers rows run on (0 every core),
+                           // the same bytes for every count
   bool fast_paths = true;  // false: always the general path
   SimdLevel simd = SimdLevel::Best;
 };

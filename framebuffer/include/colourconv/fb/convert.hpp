@@ -24,59 +24,26 @@
 // chosen at run time for the widest SIMD the CPU has (AVX-512, AVX2, or the
 // scalar loop they are tested against).
 //
+// convert() builds the plan of pipeline.hpp for the two views and runs it
+// (on options.threads workers, the same bytes for every count); a caller
+// converting many images of one description builds the Pipeline once and
+// passes it to the second overload.
+//
 // The views must not overlap. Padding bytes of dst are never written.
 #pragma once
 
 #include <array>
-#include <cstdint>
-#include <functional>
 #include <string>
 #include <string_view>
 
-#include "colourconv/adaptation/chromatic_adaptation.hpp"
 #include "colourconv/fb/image.hpp"
-#include "colourconv/fb/nearest_colour.hpp"
+#include "colourconv/fb/pipeline.hpp"
 #include "colourconv/result.hpp"
 
 namespace colourconv::fb {
 
-// Luma weights for colour → grey: the Y row of the image space's matrix (the
-// default: relative luminance in that space), or the fixed Rec.601 and
-// Rec.709 weights that video formats and many tools use (ITU-T H.273
-// Table 4, MatrixCoefficients 5/6 and 1).
-enum class LumaWeights : std::uint8_t { Space, Rec601, Rec709 };
-// Linear: Y of the decoded (linear-light) values, re-encoded with the grey
-// image's transfer function — the grey shows the colour's luminance.
-// Encoded: the weights applied to the encoded values, as video luma Y' is.
-enum class LumaDomain : std::uint8_t { Linear, Encoded };
-
-enum class SimdLevel : std::uint8_t { Scalar, AVX2, AVX512, Best };
-
-// The alpha policy of a colour conversion (a change of space, colour to grey
-// or a palette) of pre-multiplied pixels: unpremultiply (colour / α),
-// convert, premultiply (colour · α). A pixel of α = 0 has no colour to
-// recover by division; what it means is the choice here:
-// - Clear: transparent black, colour 0 (the default; what a straight-alpha
-//   pipeline would hold).
-// - KeepEmissive: its pre-multiplied colour is light added without covering
-//   anything (a 'glow' pixel, as in additive effects); it is converted as a
-//   colour and kept, not multiplied by its α of 0. Only for pixels that were
-//   pre-multiplied in the source: a straight-alpha source's α = 0 colour is
-//   invisible and still premultiplies to 0.
-enum class ZeroAlpha : std::uint8_t { Clear, KeepEmissive };
-
-// Called from the conversion's loop with the fraction of rows done, 0–1
-// (at least every 64 rows, and with 1 at the end); for a progress bar.
-using ProgressCallback = std::function<void(double fraction)>;
-
-struct ConvertOptions {
-  LumaWeights luma = LumaWeights::Space;
-  LumaDomain luma_domain = LumaDomain::Linear;
-  AdaptationMethod adaptation = AdaptationMethod::bradford;
-  MatchSpace match = MatchSpace::OKLab;  // for an indexed destination
-  bool fast_paths = true;                // false: always the general path
-  SimdLevel simd = SimdLevel::Best;      // the widest the CPU has, at most this
-  ZeroAlpha zero_alpha = ZeroAlpha::Clear;
+struct ConvertOptions : PipelineOptions {
+  unsigned threads = 0;       // RunOptions::threads: 0 every core, 1 the calling thread
   ProgressCallback progress;  // empty: none
 };
 
@@ -84,8 +51,13 @@ struct ConvertReport {
   std::string path;  // "general", or the fast path: "rgb888-bgr888/avx512", …
 };
 
+// Builds the plan of the two views and runs it.
 Result<ConvertReport> convert(ConstImageView src, ImageView dst,
                               const ConvertOptions& options = {});
+// Runs a prebuilt plan (pipeline.hpp), as OpenImageIO's colorconvert takes a
+// ColorProcessor: the views must match its descriptions.
+Result<ConvertReport> convert(const Pipeline& plan, ConstImageView src, ImageView dst,
+                              const RunOptions& run = {});
 
 // The widest SIMD level this CPU supports (AVX512 needs AVX-512 F, BW, VL and VBMI).
 SimdLevel cpu_simd_level() noexcept;
