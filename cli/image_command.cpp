@@ -25,6 +25,7 @@
 #include "colourconv/fb/dither_quality.hpp"
 #include "colourconv/fb/io/gif_animation.hpp"
 #include "colourconv/fb/io/image_file.hpp"
+#include "colourconv/fb/io/image_stream.hpp"
 #include "colourconv/fb/io/raw.hpp"
 #include "colourconv/fb/palette_files.hpp"
 #include "colourconv/fb/quantise.hpp"
@@ -146,17 +147,22 @@ LumaWeights luma_by_name(const std::string& name) {
   throw InputError("unknown luma weights '" + name + "': expected space, rec601 or rec709");
 }
 
-void describe(Report& r, const std::string& prefix, ConstImageView v, const std::string& file) {
+void describe(Report& r, const std::string& prefix, const ImageLayout& layout,
+              const ImageDescription& d, const std::string& file) {
   r.text(prefix + "file", file);
-  r.text(prefix + "format", std::string(v.format().name));
-  r.counts(prefix + "size", {v.width(), v.height()});
-  r.count(prefix + "stride", v.stride());
-  r.count(prefix + "bytes", v.layout().size_bytes());
-  if (v.palette())
-    r.count(prefix + "palette", v.palette()->size());
+  r.text(prefix + "format", std::string(layout.format.name));
+  r.counts(prefix + "size", {layout.width, layout.height});
+  r.count(prefix + "stride", layout.stride);
+  r.count(prefix + "bytes", layout.size_bytes());
+  if (d.palette && layout.format.is_indexed())
+    r.count(prefix + "palette", d.palette->size());
   else
     r.undefined(prefix + "palette");
-  r.text(prefix + "space", v.space().name);
+  r.text(prefix + "space", d.space.name);
+}
+
+void describe(Report& r, const std::string& prefix, ConstImageView v, const std::string& file) {
+  describe(r, prefix, v.layout(), ImageDescription::of(v), file);
 }
 
 // --amount P: a percentage 0–100, with or without '%'.
@@ -294,6 +300,43 @@ int write_separations(const Options& o, ConstImageView image, const DitherOption
   return 0;
 }
 
+// The output's pixel format: --format (which names the raw input's format
+// when --in-format does not), INDEXED8 for a palette, else the pixels' own.
+PixelFormat output_format(const Options& o, const PixelFormat& pixels, bool palette,
+                          bool format_is_input) {
+  PixelFormat format = pixels;
+  if (!o.format.empty() && !format_is_input)
+    format = take(pixel_format_by_name(o.format), "--format");
+  if (palette && !format.is_indexed()) format = formats::INDEXED8;
+  // A packed frame-buffer format read raw goes into a file as the nearest
+  // format files hold, unless --format asked for it.
+  if (!is_raw_name(o.out) && format.packing == Packing::Word &&
+      (o.format.empty() || format_is_input)) {
+    const bool deep = format.fields[0].bits > 8;
+    format = format.has_alpha() ? (deep ? formats::RGBA16161616 : formats::RGBA8888)
+                                : (deep ? formats::RGB161616 : formats::RGB888);
+  }
+  return format;
+}
+
+// Options of dithering given without --dither.
+void refuse_dither_options(const Options& o) {
+  for (const auto& [set, name] : {std::pair{o.levels != 0, "--levels"},
+                                  {o.serpentine, "--serpentine"},
+                                  {given(o.amount_option), "--amount"},
+                                  {o.halftone != 0, "--halftone"},
+                                  {!o.screen.empty(), "--screen"},
+                                  {given(o.dpi_option), "--dpi"},
+                                  {o.separations, "--separations"},
+                                  {!o.angles.empty(), "--angles"},
+                                  {given(o.blue_noise_size_option), "--blue-noise-size"},
+                                  {given(o.seed_option), "--seed"},
+                                  {given(o.quality_sigma_option), "--quality-sigma"},
+                                  {o.dither_encoded, "--encoded"},
+                                  {o.dither_linear, "--linear"}})
+    if (set) throw InputError(std::string(name) + " needs --dither METHOD");
+}
+
 int run(const Options& o) {
   const ConvertOptions convert_options = [&] {
     ConvertOptions c;
@@ -314,9 +357,9 @@ int run(const Options& o) {
     return c;
   }();
 
-  // Read.
-  Image image;
-  std::string in_detail;
+  // Read: a reader of the rows; the whole image only where the work needs it.
+  std::optional<ImageReader> reader;
+  ImageLayout in_layout;
   const bool raw_in = o.raw || is_raw_name(o.in);
   if (raw_in) {
     if (o.width == 0 || o.height == 0)
@@ -327,29 +370,78 @@ int run(const Options& o) {
     const std::size_t stride = o.in_stride != 0 ? o.in_stride : (is_raw_name(o.out) ? 0 : o.stride);
     const ScanOrder order =
         take(scan_order_by_name(o.in_scan.empty() ? "linear" : o.in_scan), "--in-scan");
-    const ImageLayout layout = take(make_layout(o.width, o.height, format, stride, order), o.in);
-    image = take(read_raw(o.in, layout));
+    in_layout = take(make_layout(o.width, o.height, format, stride, order), o.in);
+    reader.emplace(take(ImageReader::open_raw(o.in, in_layout)));
     if (format.is_indexed()) {
       if (o.in_palette.empty())
         throw InputError(o.in + ": an indexed raw dump needs --in-palette NAME|FILE");
-      image.set_palette(palette_by_name_or_file(o.in_palette));
+      reader->set_palette(palette_by_name_or_file(o.in_palette));
     }
   } else {
-    ImageFile file = take(read_image(o.in));
-    image = std::move(file.image);
-    in_detail = file.space_detail;
-    for (const std::string& note : file.notes)
-      fmt::print(stderr, "colourconv: {}: {}\n", o.in, note);
+    reader.emplace(take(ImageReader::open(o.in)));
+    in_layout = take(make_layout(reader->width(), reader->height(), reader->description().format));
   }
+  std::size_t notes_printed = 0;
+  const auto print_notes = [&] {
+    const std::vector<std::string>& notes = reader->notes();
+    for (; notes_printed < notes.size(); ++notes_printed)
+      fmt::print(stderr, "colourconv: {}: {}\n", o.in, notes[notes_printed]);
+  };
+  print_notes();
 
   Report report;
-  describe(report, o.out.empty() ? "" : "in_", std::as_const(image).view(), o.in);
-  if (!in_detail.empty()) report.text(o.out.empty() ? "space_from" : "in_space_from", in_detail);
+  describe(report, o.out.empty() ? "" : "in_", in_layout, reader->description(), o.in);
+  if (!raw_in) report.text(o.out.empty() ? "space_from" : "in_space_from", reader->space_detail());
   if (o.out.empty()) {
     if (!o.describe) throw InputError("image needs an output file (or --describe to describe IN)");
     report.write(stdout, o.output);
     return 0;
   }
+
+  // A plain change of space or format streams the file by strips: one plan
+  // from the input to what the output file stores.
+  const bool streams = o.palette.empty() && o.dither.empty() && o.cycles.empty() && o.frames == 0 &&
+                       o.save_palette.empty();
+  if (streams) {
+    refuse_dither_options(o);
+    const ImageDescription& in = reader->description();
+    const bool format_is_input = raw_in && o.in_format.empty();
+    const RgbSpace space = o.to.empty() ? in.space : take(rgb_space_by_name(o.to), "--to");
+    const PixelFormat format = output_format(o, in.format, false, format_is_input);
+    const bool raw_out = is_raw_name(o.out);
+    const ScanOrder out_order = take(scan_order_by_name(o.scan), "--scan");
+    const ImageLayout out_layout =
+        take(make_layout(reader->width(), reader->height(), format, raw_out ? o.stride : 0,
+                         raw_out ? out_order : ScanOrder::linear()),
+             o.out);
+    const ImageDescription out{format, space, format.is_indexed() ? in.palette : nullptr};
+    std::optional<ImageWriter> writer;
+    if (raw_out) {
+      writer.emplace(take(ImageWriter::create_raw(o.out, out_layout, space, out.palette)));
+    } else {
+      WriteOptions w;
+      w.convert = convert_options;
+      w.jpeg_quality = o.jpeg_quality;
+      writer.emplace(take(ImageWriter::create(o.out, reader->width(), reader->height(), out, w)));
+    }
+    const Pipeline plan = take(Pipeline::make(in, writer->stored(), convert_options));
+    WriteReport written;
+    {
+      Progress progress("converting");
+      written = take(convert_stream(*reader, plan, *writer,
+                                    {convert_options.threads, [&](double f) { progress.set(f); }}));
+    }
+    print_notes();
+    if (!raw_out) {
+      if (written.converted) report.text("stored_as", std::string(written.format.name));
+      report.text("space_tag", written.space_tag);
+    }
+    describe(report, "out_", out_layout, out, o.out);
+    if (o.describe || o.output.json) report.write(stdout, o.output);
+    return 0;
+  }
+  Image image = take(reader->read_rest());
+  print_notes();
 
   // The target space and format.
   const RgbSpace space = o.to.empty() ? image.space() : take(rgb_space_by_name(o.to), "--to");
@@ -359,20 +451,7 @@ int run(const Options& o) {
   const bool dithering = !o.dither.empty();
   const bool format_is_input = raw_in && o.in_format.empty();
   if (!dithering) {
-    for (const auto& [set, name] : {std::pair{o.levels != 0, "--levels"},
-                                    {o.serpentine, "--serpentine"},
-                                    {given(o.amount_option), "--amount"},
-                                    {o.halftone != 0, "--halftone"},
-                                    {!o.screen.empty(), "--screen"},
-                                    {given(o.dpi_option), "--dpi"},
-                                    {o.separations, "--separations"},
-                                    {!o.angles.empty(), "--angles"},
-                                    {given(o.blue_noise_size_option), "--blue-noise-size"},
-                                    {given(o.seed_option), "--seed"},
-                                    {given(o.quality_sigma_option), "--quality-sigma"},
-                                    {o.dither_encoded, "--encoded"},
-                                    {o.dither_linear, "--linear"}})
-      if (set) throw InputError(std::string(name) + " needs --dither METHOD");
+    refuse_dither_options(o);
   } else {
     refuse_options_that_do_not_apply(o, take(dither_method_by_name(o.dither), "--dither"),
                                      !o.format.empty() && !format_is_input);
@@ -455,19 +534,7 @@ int run(const Options& o) {
     }
   }
 
-  // --format names the raw input's format when --in-format does not.
-  PixelFormat format = image.format();
-  if (!o.format.empty() && !format_is_input)
-    format = take(pixel_format_by_name(o.format), "--format");
-  if (palette && !format.is_indexed()) format = formats::INDEXED8;
-  // A packed frame-buffer format read raw goes into a file as the nearest
-  // format files hold, unless --format asked for it.
-  if (!is_raw_name(o.out) && format.packing == Packing::Word &&
-      (o.format.empty() || format_is_input)) {
-    const bool deep = format.fields[0].bits > 8;
-    format = format.has_alpha() ? (deep ? formats::RGBA16161616 : formats::RGBA8888)
-                                : (deep ? formats::RGB161616 : formats::RGB888);
-  }
+  const PixelFormat format = output_format(o, image.format(), palette.has_value(), format_is_input);
 
   const bool raw_out = is_raw_name(o.out);
   const ScanOrder out_order = take(scan_order_by_name(o.scan), "--scan");

@@ -434,7 +434,7 @@ Result<RunReport> Pipeline::run(const ConstImageView& src, const ImageView& dst,
     const std::size_t x = first_bad.x(), y = first_bad.y();
     std::vector<std::uint8_t> indices(x + 1);
     plan.unpack->unpack_indices(src.format(), src.row(y), x + 1, indices.data());
-    return bad_index(indices[x], x, y, plan.src.palette->size());
+    return bad_index(indices[x], x, options.first_row + y, plan.src.palette->size());
   }
   progress.finished();
   return RunReport{plan.path};

@@ -20,6 +20,16 @@ unsigned resolve_threads(unsigned threads) noexcept {
 
 namespace detail {
 
+void in_arena(unsigned workers, const std::function<void()>& body) {
+  // More workers than cores is allowed when asked for (oneTBB's default
+  // limit is the core count, and it warns on stderr when an arena asks for more).
+  std::optional<tbb::global_control> allow;
+  if (static_cast<int>(workers) > tbb::this_task_arena::max_concurrency())
+    allow.emplace(tbb::global_control::max_allowed_parallelism, workers);
+  tbb::task_arena arena(static_cast<int>(workers));
+  arena.execute(body);
+}
+
 void run_strips(std::size_t strips, unsigned threads,
                 const std::function<void(std::size_t begin, std::size_t end)>& body) {
   const unsigned workers = resolve_threads(threads);
@@ -27,13 +37,7 @@ void run_strips(std::size_t strips, unsigned threads,
     body(0, strips);
     return;
   }
-  // More workers than cores is allowed when asked for (oneTBB's default
-  // limit is the core count, and it warns on stderr when an arena asks for more).
-  std::optional<tbb::global_control> allow;
-  if (static_cast<int>(workers) > tbb::this_task_arena::max_concurrency())
-    allow.emplace(tbb::global_control::max_allowed_parallelism, workers);
-  tbb::task_arena arena(static_cast<int>(workers));
-  arena.execute([&] {
+  in_arena(workers, [&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, strips, 1),
                       [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
   });

@@ -10,6 +10,10 @@
 
 namespace colourconv::fb::detail {
 
+// Runs `body` in a oneTBB arena of `workers` threads (more than the cores
+// when asked for), for work that makes its own parallel constructs.
+void in_arena(unsigned workers, const std::function<void()>& body);
+
 void run_strips(std::size_t strips, unsigned threads,
                 const std::function<void(std::size_t begin, std::size_t end)>& body);
 

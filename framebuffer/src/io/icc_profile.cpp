@@ -332,6 +332,17 @@ Result<std::vector<std::byte>> icc_profile_from_space(const RgbSpace& space, Icc
     return Error{"cannot serialise the ICC profile for " + space.name +
                  " (lcms2: " + context.message() + ")"};
   bytes.resize(size);
+  // The header's creation date (ICC.1:2010 §7.2.1, bytes 24–35: year, month,
+  // day, hour, minute, second as big-endian uInt16) is the time of writing in
+  // lcms2; a fixed one makes the same image give the same file on every run.
+  // 2000-01-01 00:00:00 UTC; the profile ID (bytes 84–99) stays zero, "not
+  // computed", so nothing else depends on the date.
+  constexpr std::uint16_t kDate[6] = {2000, 1, 1, 0, 0, 0};
+  if (bytes.size() >= 36)
+    for (std::size_t i = 0; i < 6; ++i) {
+      bytes[24 + 2 * i] = static_cast<std::byte>(kDate[i] >> 8);
+      bytes[25 + 2 * i] = static_cast<std::byte>(kDate[i] & 0xFF);
+    }
   return bytes;
 }
 

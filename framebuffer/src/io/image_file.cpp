@@ -1,17 +1,22 @@
 #include "colourconv/fb/io/image_file.hpp"
 
+#include "colourconv/fb/io/image_stream.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 
 #include "colourconv/fb/io/icc_profile.hpp"
+#include "detail/format_table.hpp"
 #include "io/atomic_file.hpp"
 #include "io/bmp_file.hpp"
 #include "io/oiio_file.hpp"
 #include "io/png_file.hpp"
+#include "io/raw_file.hpp"
 #include "io/space_match.hpp"
 
 namespace colourconv::fb {
@@ -213,7 +218,8 @@ std::string icc_chunk_name(const std::string& space_name) {
   return n.empty() ? "ICC profile" : n;
 }
 
-Result<bool> check_indices(const ConstImageView& v) {
+// Indices beyond the palette, named by pixel with rows counted from `first_row`.
+Result<bool> check_indices(const ConstImageView& v, std::size_t first_row) {
   const PixelFormat& f = v.format();
   const std::size_t size = v.palette()->size();
   const unsigned bits = f.bits_per_pixel;
@@ -223,9 +229,9 @@ Result<bool> check_indices(const ConstImageView& v) {
       const unsigned index =
           (static_cast<unsigned>(v.row(y)[bit / 8]) >> (8 - bits - bit % 8)) & ((1u << bits) - 1);
       if (index >= size)
-        return Error{"pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") has index " +
-                     std::to_string(index) + ", beyond the palette's " + std::to_string(size) +
-                     " entries"};
+        return Error{"pixel (" + std::to_string(x) + ", " + std::to_string(first_row + y) +
+                     ") has index " + std::to_string(index) + ", beyond the palette's " +
+                     std::to_string(size) + " entries"};
     }
   return true;
 }
@@ -321,7 +327,25 @@ Result<PixelFormat> file_pixel_format(FileType type, const PixelFormat& f, const
   return Error{"unknown file type"};
 }
 
-Result<ImageFile> read_image(const std::filesystem::path& path) {
+struct ImageReader::State {
+  std::filesystem::path path;
+  ImageDescription description;
+  std::size_t width = 0, height = 0, next = 0;
+  std::string format;
+  SpaceSource space_source = SpaceSource::Untagged;
+  std::string space_detail;
+  std::vector<std::string> notes;
+  std::unique_ptr<io_detail::PngRowReader> png;  // PNG, row by row
+  std::optional<Image> whole;                    // other files, decoded whole
+  io_detail::RawRows raw;                        // raw dumps in linear order
+};
+
+ImageReader::ImageReader(std::unique_ptr<State> state) : state_(std::move(state)) {}
+ImageReader::ImageReader(ImageReader&&) noexcept = default;
+ImageReader& ImageReader::operator=(ImageReader&&) noexcept = default;
+ImageReader::~ImageReader() = default;
+
+Result<ImageReader> ImageReader::open(const std::filesystem::path& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     return Error{prefix(path) + "is a folder; expected an image file"};
@@ -335,42 +359,177 @@ Result<ImageFile> read_image(const std::filesystem::path& path) {
   }
   if (got == 0) return Error{prefix(path) + "empty file; expected an image"};
 
-  ImageFile file;
+  auto s = std::make_unique<State>();
+  s->path = path;
   std::optional<SpaceFound> found;
   if (io_detail::is_png_signature(head, got)) {
-    Result<io_detail::PngImage> png = io_detail::read_png(path);
+    Result<std::unique_ptr<io_detail::PngRowReader>> png = io_detail::PngRowReader::open(path);
     if (!png) return png.error();
-    file.format = "png";
-    file.image = std::move(png->image);
-    for (const std::string& w : png->info.warnings) file.notes.push_back(prefix(path) + w);
-    found = space_from_png_chunks(png->info.colour, file.image.format(), path, file.notes);
-  } else if (io_detail::is_palette_bmp(head, got)) {
-    Result<Image> image = io_detail::read_palette_bmp(path);
-    if (!image) return image.error();
-    file.image = std::move(*image);
-    file.format = "bmp";
+    s->png = std::move(*png);
+    s->format = "png";
+    s->description.format = s->png->format();
+    if (s->png->palette()) s->description.palette = std::make_shared<Palette>(*s->png->palette());
+    s->width = s->png->info().width, s->height = s->png->info().height;
+    for (const std::string& w : s->png->info().warnings) s->notes.push_back(prefix(path) + w);
+    found = space_from_png_chunks(s->png->info().colour, s->png->format(), path, s->notes);
   } else {
-    Result<io_detail::OiioRead> r = io_detail::read_with_oiio(path);
-    if (!r) return r.error();
-    append(file.notes, std::move(r->notes));
-    found = space_from_oiio(*r, path, file.notes);
-    file.image = std::move(r->image);
-    file.format = r->format;
+    if (io_detail::is_palette_bmp(head, got)) {
+      Result<Image> image = io_detail::read_palette_bmp(path);
+      if (!image) return image.error();
+      s->whole = std::move(*image);
+      s->format = "bmp";
+    } else {
+      Result<io_detail::OiioRead> r = io_detail::read_with_oiio(path);
+      if (!r) return r.error();
+      append(s->notes, std::move(r->notes));
+      found = space_from_oiio(*r, path, s->notes);
+      s->whole = std::move(r->image);
+      s->format = r->format;
+    }
+    s->description = ImageDescription::of(std::as_const(*s->whole).view());
+    s->width = s->whole->width(), s->height = s->whole->height();
   }
   if (found) {
-    file.image.set_space(found->space);
-    file.space_source = found->source;
-    file.space_detail = std::move(found->detail);
+    s->description.space = found->space;
+    s->space_source = found->source;
+    s->space_detail = std::move(found->detail);
   } else {
-    file.image.set_space(sRGB_space());
-    file.space_source = SpaceSource::Untagged;
-    file.space_detail = "untagged (sRGB assumed)";
+    s->description.space = sRGB_space();
+    s->space_source = SpaceSource::Untagged;
+    s->space_detail = "untagged (sRGB assumed)";
   }
+  if (s->whole) s->whole->set_space(s->description.space);
+  return ImageReader(std::move(s));
+}
+
+Result<ImageReader> ImageReader::open_raw(const std::filesystem::path& path,
+                                          const ImageLayout& layout, std::uint64_t offset) {
+  auto s = std::make_unique<State>();
+  s->path = path;
+  s->format = "raw";
+  s->space_detail = "raw (sRGB unless told)";
+  if (layout.order.kind == ScanOrderKind::Linear) {
+    Result<io_detail::RawRows> rows = io_detail::RawRows::open(path, layout, offset);
+    if (!rows) return rows.error();
+    s->raw = std::move(*rows);
+  } else {
+    Result<Image> image = read_raw(path, layout, offset);
+    if (!image) return image.error();
+    s->whole = std::move(*image);
+  }
+  s->description.format = layout.format;
+  s->width = layout.width, s->height = layout.height;
+  return ImageReader(std::move(s));
+}
+
+std::size_t ImageReader::width() const noexcept {
+  return state_->width;
+}
+std::size_t ImageReader::height() const noexcept {
+  return state_->height;
+}
+const ImageDescription& ImageReader::description() const noexcept {
+  return state_->description;
+}
+void ImageReader::set_space(const RgbSpace& space) {
+  state_->description.space = space;
+  if (state_->whole) state_->whole->set_space(space);
+}
+void ImageReader::set_palette(const Palette& palette) {
+  state_->description.palette = std::make_shared<const Palette>(palette);
+  if (state_->whole) state_->whole->set_palette(palette);
+}
+const std::string& ImageReader::format_name() const noexcept {
+  return state_->format;
+}
+SpaceSource ImageReader::space_source() const noexcept {
+  return state_->space_source;
+}
+const std::string& ImageReader::space_detail() const noexcept {
+  return state_->space_detail;
+}
+const std::vector<std::string>& ImageReader::notes() const noexcept {
+  return state_->notes;
+}
+
+Result<bool> ImageReader::read_rows(const ImageView& rows) {
+  State& s = *state_;
+  const std::size_t n = rows.height();
+  if (!detail::same_layout(rows.format(), s.description.format) || rows.width() != s.width ||
+      s.next + n > s.height)
+    return Error{prefix(s.path) + "rows asked for that the image does not have"};
+  if (s.png) {
+    const std::size_t warned = s.png->info().warnings.size();
+    Result<bool> ok = s.png->read_rows(rows);
+    if (ok && s.next + n == s.height) ok = s.png->finish();
+    const std::vector<std::string>& warnings = s.png->info().warnings;
+    for (std::size_t i = warned; i < warnings.size(); ++i)
+      s.notes.push_back(prefix(s.path) + warnings[i]);
+    if (!ok) return ok.error();
+  } else if (s.whole) {
+    const std::size_t bytes = s.whole->layout().row_bytes();
+    for (std::size_t y = 0; y < n; ++y)
+      std::memcpy(rows.row(y), std::as_const(*s.whole).view().row(s.next + y), bytes);
+  } else {
+    for (std::size_t y = 0; y < n; ++y)
+      if (Result<bool> ok = s.raw.read_row(rows.row(y)); !ok) return ok.error();
+  }
+  s.next += n;
+  return true;
+}
+
+Result<Image> ImageReader::read_rest() {
+  State& s = *state_;
+  if (s.whole && s.next == 0) {
+    s.next = s.height;
+    Image image = std::move(*s.whole);
+    s.whole.reset();
+    return image;
+  }
+  Result<Image> image = Image::make(s.width, s.height - s.next, s.description.format);
+  if (!image) return Error{prefix(s.path) + image.error().message};
+  image->set_space(s.description.space);
+  if (s.description.palette) image->set_palette(*s.description.palette);
+  if (Result<bool> ok = read_rows(image->view()); !ok) return ok.error();
+  return image;
+}
+
+Result<ImageFile> read_image(const std::filesystem::path& path) {
+  Result<ImageReader> reader = ImageReader::open(path);
+  if (!reader) return reader.error();
+  Result<Image> image = reader->read_rest();
+  if (!image) return image.error();
+  ImageFile file;
+  file.image = std::move(*image);
+  file.format = reader->format_name();
+  file.space_source = reader->space_source();
+  file.space_detail = reader->space_detail();
+  file.notes = reader->notes();
   return file;
 }
 
-Result<WriteReport> write_image(const std::filesystem::path& path, ConstImageView image,
-                                const WriteOptions& options) {
+struct ImageWriter::State {
+  std::filesystem::path path;
+  FileType type = FileType::PNG;
+  ImageDescription stored;
+  std::size_t width = 0, height = 0, written = 0;
+  WriteReport report;
+  std::optional<io_detail::TempFile> temp;
+  io_detail::OiioWrite oiio;
+  std::unique_ptr<io_detail::PngRowWriter> png;  // PNG, row by row
+  std::optional<Image> whole;                    // other types: gathered, written at finish
+  std::optional<io_detail::RawRowWriter> raw;    // raw dumps
+  bool is_raw = false;
+};
+
+ImageWriter::ImageWriter(std::unique_ptr<State> state) : state_(std::move(state)) {}
+ImageWriter::ImageWriter(ImageWriter&&) noexcept = default;
+ImageWriter& ImageWriter::operator=(ImageWriter&&) noexcept = default;
+ImageWriter::~ImageWriter() = default;
+
+Result<ImageWriter> ImageWriter::create(const std::filesystem::path& path, std::size_t width,
+                                        std::size_t height, const ImageDescription& image,
+                                        const WriteOptions& options) {
   FileType type;
   if (options.type) {
     type = *options.type;
@@ -379,20 +538,18 @@ Result<WriteReport> write_image(const std::filesystem::path& path, ConstImageVie
     if (!t) return t.error();
     type = *t;
   }
-  if (image.data() == nullptr || image.width() == 0)
-    return Error{prefix(path) + "the image to write is empty"};
+  if (width == 0 || height == 0) return Error{prefix(path) + "the image to write is empty"};
   if (options.jpeg_quality < 1 || options.jpeg_quality > 100)
     return Error{prefix(path) + "JPEG quality " + std::to_string(options.jpeg_quality) +
                  " is out of range; expected 1 to 100"};
-  const PixelFormat& source = image.format();
-  Result<PixelFormat> target = file_pixel_format(type, source, image.palette());
+  const Palette* palette = image.format.is_indexed() ? image.palette.get() : nullptr;
+  Result<PixelFormat> target = file_pixel_format(type, image.format, palette);
   if (!target) return Error{prefix(path) + target.error().message};
-  if (source.is_indexed())
-    if (Result<bool> ok = check_indices(image); !ok)
-      return Error{prefix(path) + ok.error().message};
+  if (Result<ImageLayout> layout = make_layout(width, height, *target); !layout)
+    return Error{prefix(path) + layout.error().message};
 
   // The space the file's values are in.
-  RgbSpace space = image.space();
+  RgbSpace space = image.space;
   if (type == FileType::OpenEXR) {
     if (!space.transfer.is_linear()) space = io_detail::linear_form(space);
   } else if ((type == FileType::BMP || type == FileType::TGA) && options.tag_space &&
@@ -405,89 +562,208 @@ Result<WriteReport> write_image(const std::filesystem::path& path, ConstImageVie
     space = sRGB_space();  // same primaries: re-encoded, no gamut lost
   }
 
-  WriteReport report;
-  report.type = type;
-  report.format = *target;
-  std::optional<Image> converted;
-  ConstImageView pixels = image;
-  if (!(*target == source) || !same_encoding(space, image.space())) {
-    Result<Image> dst = Image::make(image.width(), image.height(), *target);
-    if (!dst) return Error{prefix(path) + dst.error().message};
-    dst->set_space(space);
-    if (target->is_indexed()) dst->set_palette(*image.palette());
-    Result<ConvertReport> c = convert(image, dst->view(), options.convert);
-    if (!c) return Error{prefix(path) + c.error().message};
-    converted = std::move(*dst);
-    pixels = std::as_const(*converted).view();
-    report.converted = true;
-  }
+  auto s = std::make_unique<State>();
+  s->path = path;
+  s->type = type;
+  s->width = width, s->height = height;
+  s->stored = {*target, space, target->is_indexed() ? image.palette : nullptr};
+  s->report.type = type;
+  s->report.format = *target;
 
   // What the file says about its colours.
   io_detail::PngColourTag png_tag;
-  io_detail::OiioWrite oiio;
-  oiio.jpeg_quality = options.jpeg_quality;
-  report.space_tag = "none";
+  s->oiio.jpeg_quality = options.jpeg_quality;
+  s->report.space_tag = "none";
   if (options.tag_space) {
     const bool srgb = same_encoding(space, sRGB_space());
     if (type == FileType::PNG && srgb) {
       png_tag.srgb = true;
-      report.space_tag = "sRGB chunk";
+      s->report.space_tag = "sRGB chunk";
     } else if (type == FileType::PNG || type == FileType::TIFF || type == FileType::JPEG) {
       // Grey pixels may carry only a grey profile (ICC.1 §7.2.6; libpng enforces it).
-      const bool grey = pixels.format().is_grey();
+      const bool grey = target->is_grey();
       Result<std::vector<std::byte>> icc =
           icc_profile_from_space(space, grey ? IccData::Grey : IccData::RGB);
       if (!icc) return Error{prefix(path) + icc.error().message};
       if (type == FileType::PNG) {
         png_tag.icc = std::move(*icc);
         png_tag.icc_name = icc_chunk_name(space.name);
-        report.space_tag = "iCCP";
+        s->report.space_tag = "iCCP";
         if (double gamma = 0; pure_power(space.transfer, gamma)) {
           if (!grey)
             png_tag.chromaticities =
                 std::array<xy, 4>{space.red, space.green, space.blue, space.white};
           png_tag.file_gamma = 1 / gamma;
-          report.space_tag = grey ? "iCCP + gAMA" : "iCCP + cHRM + gAMA";
+          s->report.space_tag = grey ? "iCCP + gAMA" : "iCCP + cHRM + gAMA";
         }
       } else {
-        oiio.icc = std::move(*icc);
-        report.space_tag = "ICC profile";
+        s->oiio.icc = std::move(*icc);
+        s->report.space_tag = "ICC profile";
       }
     } else if (type == FileType::OpenEXR) {
-      oiio.chromaticities = std::array<xy, 4>{space.red, space.green, space.blue, space.white};
-      report.space_tag = "chromaticities";
+      s->oiio.chromaticities = std::array<xy, 4>{space.red, space.green, space.blue, space.white};
+      s->report.space_tag = "chromaticities";
     }
   }
 
   Result<io_detail::TempFile> temp = io_detail::TempFile::create(path);
   if (!temp) return temp.error();
+  s->temp.emplace(std::move(*temp));
+  if (type == FileType::PNG) {
+    Result<std::unique_ptr<io_detail::PngRowWriter>> png = io_detail::PngRowWriter::create(
+        s->temp->path(), path, width, height, *target, s->stored.palette.get(), png_tag);
+    if (!png) return png.error();
+    s->png = std::move(*png);
+  } else {
+    Result<Image> whole = Image::make(width, height, *target);
+    if (!whole) return Error{prefix(path) + whole.error().message};
+    whole->set_space(space);
+    if (s->stored.palette) whole->set_palette(*s->stored.palette);
+    s->whole = std::move(*whole);
+  }
+  return ImageWriter(std::move(s));
+}
+
+Result<ImageWriter> ImageWriter::create_raw(const std::filesystem::path& path,
+                                            const ImageLayout& layout, const RgbSpace& space,
+                                            std::shared_ptr<const Palette> palette, RawWrite mode) {
+  auto s = std::make_unique<State>();
+  s->path = path;
+  s->is_raw = true;
+  s->width = layout.width, s->height = layout.height;
+  s->stored = {layout.format, space, layout.format.is_indexed() ? std::move(palette) : nullptr};
+  s->report.format = layout.format;
+  s->report.space_tag = "none";
+  if (layout.order.kind == ScanOrderKind::Linear || mode == RawWrite::Tight) {
+    Result<io_detail::RawRowWriter> raw = io_detail::RawRowWriter::create(path, layout, mode);
+    if (!raw) return raw.error();
+    s->raw.emplace(std::move(*raw));
+  } else {
+    Result<Image> whole = Image::make(layout);
+    if (!whole) return Error{prefix(path) + whole.error().message};
+    s->whole = std::move(*whole);
+  }
+  return ImageWriter(std::move(s));
+}
+
+const ImageDescription& ImageWriter::stored() const noexcept {
+  return state_->stored;
+}
+std::size_t ImageWriter::width() const noexcept {
+  return state_->width;
+}
+std::size_t ImageWriter::height() const noexcept {
+  return state_->height;
+}
+
+Result<bool> ImageWriter::write_rows(const ConstImageView& rows) {
+  State& s = *state_;
+  const std::size_t n = rows.height();
+  if (!detail::same_layout(rows.format(), s.stored.format) || rows.width() != s.width ||
+      s.written + n > s.height)
+    return Error{prefix(s.path) + "rows given that the image does not have"};
+  if (s.stored.format.is_indexed())
+    if (Result<bool> ok = check_indices(rows, s.written); !ok)
+      return Error{prefix(s.path) + ok.error().message};
+  Result<bool> ok = true;
+  if (s.png) {
+    ok = s.png->write_rows(rows);
+  } else if (s.whole) {
+    const std::size_t bytes = rows.layout().row_bytes();
+    for (std::size_t y = 0; y < n; ++y)
+      std::memcpy(s.whole->view().row(s.written + y), rows.row(y), bytes);
+  } else {
+    for (std::size_t y = 0; ok && y < n; ++y) ok = s.raw->write_row(rows.row(y));
+  }
+  if (!ok) return ok.error();
+  s.written += n;
+  return true;
+}
+
+Result<WriteReport> ImageWriter::finish() {
+  State& s = *state_;
+  if (s.written != s.height)
+    return Error{prefix(s.path) + "only " + std::to_string(s.written) + " of " +
+                 std::to_string(s.height) + " rows were given"};
+  if (s.is_raw) {
+    if (s.whole) {
+      Result<std::size_t> done = write_raw(s.path, std::as_const(*s.whole).view());
+      if (!done) return done.error();
+    } else if (Result<bool> done = s.raw->commit(); !done) {
+      return done.error();
+    }
+    return s.report;
+  }
   Result<bool> written = true;
-  switch (type) {
-    case FileType::PNG:
-      written = io_detail::write_png(temp->path(), path, pixels, png_tag);
-      break;
-    case FileType::BMP:
-      if (pixels.format().bits_per_pixel <= 8) {
-        written = io_detail::write_palette_bmp(temp->path(), path, pixels);
+  if (s.png) {
+    written = s.png->finish();
+  } else {
+    const ConstImageView pixels = std::as_const(*s.whole).view();
+    const std::filesystem::path& file = s.temp->path();
+    switch (s.type) {
+      case FileType::BMP:
+        if (pixels.format().bits_per_pixel <= 8) {
+          written = io_detail::write_palette_bmp(file, s.path, pixels);
+          break;
+        }
+        s.oiio.format = "bmp";
+        written = io_detail::write_with_oiio(file, s.path, pixels, s.oiio);
         break;
-      }
-      oiio.format = "bmp";
-      written = io_detail::write_with_oiio(temp->path(), path, pixels, oiio);
-      break;
-    case FileType::TIFF:
-    case FileType::JPEG:
-    case FileType::OpenEXR:
-    case FileType::TGA:
-      oiio.format = type == FileType::TIFF      ? "tiff"
-                    : type == FileType::JPEG    ? "jpeg"
-                    : type == FileType::OpenEXR ? "openexr"
-                                                : "targa";
-      written = io_detail::write_with_oiio(temp->path(), path, pixels, oiio);
-      break;
+      case FileType::TIFF:
+      case FileType::JPEG:
+      case FileType::OpenEXR:
+      case FileType::TGA:
+        s.oiio.format = s.type == FileType::TIFF      ? "tiff"
+                        : s.type == FileType::JPEG    ? "jpeg"
+                        : s.type == FileType::OpenEXR ? "openexr"
+                                                      : "targa";
+        written = io_detail::write_with_oiio(file, s.path, pixels, s.oiio);
+        break;
+      case FileType::PNG:
+        break;
+    }
   }
   if (!written) return written.error();  // the temporary goes with `temp`
-  Result<bool> committed = temp->commit();
+  Result<bool> committed = s.temp->commit();
   if (!committed) return committed.error();
+  return s.report;
+}
+
+Result<WriteReport> write_image(const std::filesystem::path& path, ConstImageView image,
+                                const WriteOptions& options) {
+  if (image.data() == nullptr || image.width() == 0)
+    return Error{prefix(path) + "the image to write is empty"};
+  Result<ImageWriter> writer = ImageWriter::create(path, image.width(), image.height(),
+                                                   ImageDescription::of(image), options);
+  if (!writer) return writer.error();
+  const ImageDescription& stored = writer->stored();
+  std::optional<Image> converted;
+  ConstImageView pixels = image;
+  const bool convert_first = !detail::same_layout(stored.format, image.format()) ||
+                             !same_encoding(stored.space, image.space());
+  if (convert_first) {
+    Result<Image> dst = Image::make(image.width(), image.height(), stored.format);
+    if (!dst) return Error{prefix(path) + dst.error().message};
+    dst->set_space(stored.space);
+    if (stored.palette) dst->set_palette(*stored.palette);
+    Result<ConvertReport> c = convert(image, dst->view(), options.convert);
+    if (!c) return Error{prefix(path) + c.error().message};
+    converted = std::move(*dst);
+    pixels = std::as_const(*converted).view();
+  }
+  if (pixels.layout().order.kind == ScanOrderKind::Linear) {
+    if (Result<bool> ok = writer->write_rows(pixels); !ok) return ok.error();
+  } else {
+    for (std::size_t y = 0; y < pixels.height(); ++y) {
+      const Result<ConstImageView> row = ConstImageView::make(
+          std::span(pixels.row(y), pixels.layout().row_bytes()),
+          *make_layout(pixels.width(), 1, pixels.format()), pixels.space(), pixels.palette());
+      if (!row) return row.error();
+      if (Result<bool> ok = writer->write_rows(*row); !ok) return ok.error();
+    }
+  }
+  Result<WriteReport> report = writer->finish();
+  if (report) report->converted = convert_first;
   return report;
 }
 

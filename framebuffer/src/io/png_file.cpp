@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -87,16 +88,33 @@ bool read_header(png_structp png, png_infop info, std::FILE* file) {
   return true;
 }
 
-bool read_rows(png_structp png, png_infop info, png_bytepp rows, bool key_to_alpha, bool swap) {
-  if (setjmp(png_jmpbuf(png))) return false;
+// Returns the number of passes, or 0 on failure.
+int start_rows(png_structp png, png_infop info, bool key_to_alpha, bool swap) {
+  if (setjmp(png_jmpbuf(png))) return 0;
   if (key_to_alpha) {
     png_set_expand_gray_1_2_4_to_8(png);
     png_set_tRNS_to_alpha(png);
   }
   if (swap) png_set_swap(png);  // 16-bit samples little-endian, as ours are
-  png_set_interlace_handling(png);
+  const int passes = png_set_interlace_handling(png);
   png_read_update_info(png, info);
+  return passes;
+}
+
+bool read_some_rows(png_structp png, png_bytepp rows, png_uint_32 count) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_rows(png, rows, nullptr, count);
+  return true;
+}
+
+bool read_whole(png_structp png, png_bytepp rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
   png_read_image(png, rows);
+  return true;
+}
+
+bool read_end(png_structp png) {
+  if (setjmp(png_jmpbuf(png))) return false;
   png_read_end(png, nullptr);
   return true;
 }
@@ -110,10 +128,9 @@ struct WriteArgs {
   int palette_size;
   const png_byte* trans;
   int trans_size;
-  const png_const_bytep* rows;
 };
 
-bool write_all(png_structp png, png_infop info, const WriteArgs* a) {
+bool write_header(png_structp png, png_infop info, const WriteArgs* a) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_init_io(png, a->file);
   png_set_IHDR(png, info, a->width, a->height, a->bit_depth, a->colour_type, PNG_INTERLACE_NONE,
@@ -136,7 +153,17 @@ bool write_all(png_structp png, png_infop info, const WriteArgs* a) {
   if (a->trans_size > 0) png_set_tRNS(png, info, a->trans, a->trans_size, nullptr);
   png_write_info(png, info);
   if (a->bit_depth == 16) png_set_swap(png);  // our samples are little-endian
-  for (png_uint_32 y = 0; y < a->height; ++y) png_write_row(png, a->rows[y]);
+  return true;
+}
+
+bool write_some_rows(png_structp png, png_bytepp rows, png_uint_32 count) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_write_rows(png, rows, count);
+  return true;
+}
+
+bool write_end(png_structp png, png_infop info) {
+  if (setjmp(png_jmpbuf(png))) return false;
   png_write_end(png, info);
   return true;
 }
@@ -188,17 +215,32 @@ bool is_png_signature(const unsigned char* bytes, std::size_t size) {
   return size >= 8 && png_sig_cmp(bytes, 0, 8) == 0;
 }
 
-Result<PngImage> read_png(const std::filesystem::path& path) {
-  Result<File> file = open_for_reading(path);
-  if (!file) return file.error();
+struct PngRowReader::State {
+  std::filesystem::path path;
+  File file;
   std::vector<std::string> warnings;
   PngMessages messages;
-  messages.warnings = &warnings;
-  PngReader reader(&messages);
-  if (!reader.ok()) return Error{prefix(path) + "libpng cannot start (out of memory)"};
-  png_structp png = reader.png();
-  png_infop info = reader.info();
-  if (!read_header(png, info, file->get())) return Error{read_failure(path, messages)};
+  PngReader reader{&messages};
+  std::size_t row_bytes = 0;
+  int depth = 0;
+  std::optional<Image> whole;  // an interlaced image, decoded on the first read
+  std::vector<png_bytep> pointers;
+};
+
+PngRowReader::PngRowReader(std::unique_ptr<State> state) : state_(std::move(state)) {}
+PngRowReader::~PngRowReader() = default;
+
+Result<std::unique_ptr<PngRowReader>> PngRowReader::open(const std::filesystem::path& path) {
+  auto state = std::make_unique<State>();
+  state->path = path;
+  Result<File> file = open_for_reading(path);
+  if (!file) return file.error();
+  state->file = std::move(*file);
+  state->messages.warnings = &state->warnings;
+  if (!state->reader.ok()) return Error{prefix(path) + "libpng cannot start (out of memory)"};
+  png_structp png = state->reader.png();
+  png_infop info = state->reader.info();
+  if (!read_header(png, info, state->file.get())) return Error{read_failure(path, state->messages)};
   PngInfo header = collect_info(png, info, {});
 
   std::optional<Palette> palette;
@@ -257,42 +299,107 @@ Result<PngImage> read_png(const std::filesystem::path& path) {
   if (!format)
     return Error{prefix(path) + "PNG colour type " + std::to_string(png_get_color_type(png, info)) +
                  " is not one of 0, 2, 3, 4, 6"};
-  Result<Image> image = Image::make(header.width, header.height, *format);
-  if (!image) return Error{prefix(path) + image.error().message};
-  std::vector<png_bytep> rows(header.height);
-  for (std::size_t y = 0; y < header.height; ++y)
-    rows[y] = reinterpret_cast<png_bytep>(image->view().row(y));
-  if (!read_rows(png, info, rows.data(), key, wide)) return Error{read_failure(path, messages)};
-  if (png_get_rowbytes(png, info) != image->layout().row_bytes())
+  Result<ImageLayout> layout = make_layout(header.width, header.height, *format);
+  if (!layout) return Error{prefix(path) + layout.error().message};
+  const int passes = start_rows(png, info, key, wide);
+  if (passes == 0) return Error{read_failure(path, state->messages)};
+  if (png_get_rowbytes(png, info) != layout->row_bytes())
     return Error{prefix(path) + "libpng gave rows of " +
                  std::to_string(png_get_rowbytes(png, info)) + " bytes, " +
-                 std::to_string(image->layout().row_bytes()) + " expected for " +
+                 std::to_string(layout->row_bytes()) + " expected for " +
                  std::string(format->name)};
-
-  if (palette) {
-    // Every index must name an entry (PNG 2nd ed. §11.2.3).
-    const ConstImageView v = std::as_const(*image).view();
-    for (std::size_t y = 0; y < v.height(); ++y)
-      for (std::size_t x = 0; x < v.width(); ++x) {
-        const std::size_t bit = x * static_cast<std::size_t>(depth);
-        const unsigned index =
-            (static_cast<unsigned>(v.row(y)[bit / 8]) >> (8 - depth - static_cast<int>(bit % 8))) &
-            ((1u << depth) - 1);
-        if (index >= palette->size())
-          return Error{prefix(path) + "pixel (" + std::to_string(x) + ", " + std::to_string(y) +
-                       ") has index " + std::to_string(index) + ", beyond the palette's " +
-                       std::to_string(palette->size()) + " entries"};
-      }
-    image->set_palette(std::move(*palette));
+  state->row_bytes = layout->row_bytes();
+  state->depth = depth;
+  if (passes > 1) {
+    Result<Image> whole = Image::make(*layout);
+    if (!whole) return Error{prefix(path) + whole.error().message};
+    state->whole = std::move(*whole);
   }
-  header.warnings = std::move(warnings);
-  return PngImage{std::move(header), std::move(*image)};
+  std::unique_ptr<PngRowReader> r(new PngRowReader(std::move(state)));
+  r->info_ = std::move(header);
+  r->format_ = *format;
+  r->palette_ = std::move(palette);
+  return r;
 }
 
-Result<bool> write_png(const std::filesystem::path& file_path, const std::filesystem::path& name,
-                       const ConstImageView& image, const PngColourTag& tag) {
+Result<bool> PngRowReader::read_rows(const ImageView& rows) {
+  State& s = *state_;
+  const std::size_t n = rows.height();
+  if (next_row_ + n > info_.height || rows.width() != info_.width)
+    return Error{prefix(s.path) + "rows asked for beyond the image"};
+  png_structp png = s.reader.png();
+  if (s.whole) {
+    if (next_row_ == 0) {
+      s.pointers.resize(info_.height);
+      for (std::size_t y = 0; y < info_.height; ++y)
+        s.pointers[y] = reinterpret_cast<png_bytep>(s.whole->view().row(y));
+      if (!read_whole(png, s.pointers.data())) return Error{read_failure(s.path, s.messages)};
+    }
+    for (std::size_t y = 0; y < n; ++y)
+      std::memcpy(rows.row(y), std::as_const(*s.whole).view().row(next_row_ + y), s.row_bytes);
+  } else {
+    s.pointers.resize(n);
+    for (std::size_t y = 0; y < n; ++y) s.pointers[y] = reinterpret_cast<png_bytep>(rows.row(y));
+    if (!read_some_rows(png, s.pointers.data(), static_cast<png_uint_32>(n)))
+      return Error{read_failure(s.path, s.messages)};
+  }
+  if (palette_) {
+    // Every index must name an entry (PNG 2nd ed. §11.2.3).
+    const int depth = s.depth;
+    for (std::size_t y = 0; y < n; ++y)
+      for (std::size_t x = 0; x < info_.width; ++x) {
+        const std::size_t bit = x * static_cast<std::size_t>(depth);
+        const unsigned index = (static_cast<unsigned>(rows.row(y)[bit / 8]) >>
+                                (8 - depth - static_cast<int>(bit % 8))) &
+                               ((1u << depth) - 1);
+        if (index >= palette_->size())
+          return Error{prefix(s.path) + "pixel (" + std::to_string(x) + ", " +
+                       std::to_string(next_row_ + y) + ") has index " + std::to_string(index) +
+                       ", beyond the palette's " + std::to_string(palette_->size()) + " entries"};
+      }
+  }
+  next_row_ += n;
+  info_.warnings = s.warnings;
+  return true;
+}
+
+Result<bool> PngRowReader::finish() {
+  State& s = *state_;
+  if (!read_end(s.reader.png())) return Error{read_failure(s.path, s.messages)};
+  info_.warnings = s.warnings;
+  return true;
+}
+
+Result<PngImage> read_png(const std::filesystem::path& path) {
+  Result<std::unique_ptr<PngRowReader>> reader = PngRowReader::open(path);
+  if (!reader) return reader.error();
+  PngRowReader& r = **reader;
+  Result<Image> image = Image::make(r.info().width, r.info().height, r.format());
+  if (!image) return Error{prefix(path) + image.error().message};
+  if (Result<bool> ok = r.read_rows(image->view()); !ok) return ok.error();
+  if (Result<bool> ok = r.finish(); !ok) return ok.error();
+  if (r.palette()) image->set_palette(*r.palette());
+  return PngImage{r.info(), std::move(*image)};
+}
+
+struct PngRowWriter::State {
+  std::filesystem::path name;
+  File file;
+  PngMessages messages;
+  PngWriter writer{&messages};
+  std::size_t width = 0, height = 0, written = 0;
+  std::vector<png_bytep> pointers;
+};
+
+PngRowWriter::PngRowWriter(std::unique_ptr<State> state) : state_(std::move(state)) {}
+PngRowWriter::~PngRowWriter() = default;
+
+Result<std::unique_ptr<PngRowWriter>> PngRowWriter::create(const std::filesystem::path& file_path,
+                                                           const std::filesystem::path& name,
+                                                           std::size_t width, std::size_t height,
+                                                           const PixelFormat& f, const Palette* p,
+                                                           const PngColourTag& tag) {
   using namespace formats;
-  const PixelFormat& f = image.format();
   int colour_type = 0, bit_depth = 0;
   if (f == GREY1 || f == GREY2 || f == GREY4 || f == GREY8 || f == GREY16)
     colour_type = PNG_COLOR_TYPE_GRAY, bit_depth = f.bits_per_pixel;
@@ -311,7 +418,6 @@ Result<bool> write_png(const std::filesystem::path& file_path, const std::filesy
   png_byte trans[256];
   int palette_size = 0, trans_size = 0;
   if (f.is_indexed()) {
-    const Palette* p = image.palette();
     if (p == nullptr || p->empty() || p->size() > (std::size_t{1} << bit_depth))
       return Error{prefix(name) + "an " + std::string(f.name) + " image needs a palette of 1 to " +
                    std::to_string(1 << bit_depth) + " entries"};
@@ -323,31 +429,61 @@ Result<bool> write_png(const std::filesystem::path& file_path, const std::filesy
       if (e.a != 255) trans_size = i + 1;  // tRNS may stop after the last translucent entry
     }
   }
-  std::vector<png_const_bytep> rows(image.height());
-  for (std::size_t y = 0; y < image.height(); ++y)
-    rows[y] = reinterpret_cast<png_const_bytep>(image.row(y));
-
-  File file(std::fopen(file_path.c_str(), "wb"));
-  if (!file) return Error{prefix(name) + "cannot open it for writing: " + system_error_text(errno)};
-  PngMessages messages;
-  PngWriter writer(&messages);
-  if (!writer.ok()) return Error{prefix(name) + "libpng cannot start (out of memory)"};
-  const WriteArgs args{file.get(),
-                       static_cast<png_uint_32>(image.width()),
-                       static_cast<png_uint_32>(image.height()),
+  auto state = std::make_unique<State>();
+  state->name = name;
+  state->width = width, state->height = height;
+  state->file.reset(std::fopen(file_path.c_str(), "wb"));
+  if (!state->file)
+    return Error{prefix(name) + "cannot open it for writing: " + system_error_text(errno)};
+  if (!state->writer.ok()) return Error{prefix(name) + "libpng cannot start (out of memory)"};
+  const WriteArgs args{state->file.get(),
+                       static_cast<png_uint_32>(width),
+                       static_cast<png_uint_32>(height),
                        bit_depth,
                        colour_type,
                        &tag,
                        plte,
                        palette_size,
                        trans,
-                       trans_size,
-                       rows.data()};
-  if (!write_all(writer.png(), writer.info(), &args))
-    return Error{prefix(name) + "cannot write the PNG (libpng: " + messages.error + ")"};
-  if (std::fclose(file.release()) != 0)
-    return Error{prefix(name) + "write error: " + system_error_text(errno)};
+                       trans_size};
+  if (!write_header(state->writer.png(), state->writer.info(), &args))
+    return Error{prefix(name) + "cannot write the PNG (libpng: " + state->messages.error + ")"};
+  return std::unique_ptr<PngRowWriter>(new PngRowWriter(std::move(state)));
+}
+
+Result<bool> PngRowWriter::write_rows(const ConstImageView& rows) {
+  State& s = *state_;
+  const std::size_t n = rows.height();
+  if (s.written + n > s.height || rows.width() != s.width)
+    return Error{prefix(s.name) + "rows given beyond the image"};
+  s.pointers.resize(n);
+  for (std::size_t y = 0; y < n; ++y)
+    s.pointers[y] = reinterpret_cast<png_bytep>(const_cast<std::byte*>(rows.row(y)));
+  if (!write_some_rows(s.writer.png(), s.pointers.data(), static_cast<png_uint_32>(n)))
+    return Error{prefix(s.name) + "cannot write the PNG (libpng: " + s.messages.error + ")"};
+  s.written += n;
   return true;
+}
+
+Result<bool> PngRowWriter::finish() {
+  State& s = *state_;
+  if (s.written != s.height)
+    return Error{prefix(s.name) + "the PNG ended after " + std::to_string(s.written) + " of " +
+                 std::to_string(s.height) + " rows"};
+  if (!write_end(s.writer.png(), s.writer.info()))
+    return Error{prefix(s.name) + "cannot write the PNG (libpng: " + s.messages.error + ")"};
+  if (std::fclose(s.file.release()) != 0)
+    return Error{prefix(s.name) + "write error: " + system_error_text(errno)};
+  return true;
+}
+
+Result<bool> write_png(const std::filesystem::path& file_path, const std::filesystem::path& name,
+                       const ConstImageView& image, const PngColourTag& tag) {
+  Result<std::unique_ptr<PngRowWriter>> writer = PngRowWriter::create(
+      file_path, name, image.width(), image.height(), image.format(), image.palette(), tag);
+  if (!writer) return writer.error();
+  if (Result<bool> ok = (*writer)->write_rows(image); !ok) return ok.error();
+  return (*writer)->finish();
 }
 
 }  // namespace colourconv::fb::io_detail

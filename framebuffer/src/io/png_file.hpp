@@ -13,6 +13,7 @@
 #include <array>
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,6 +52,40 @@ struct PngImage {
   // little-endian as in memory.
   Image image;
 };
+// A PNG read row by row: open() reads the chunks before the pixels (so the
+// format, palette and colour chunks are known), read_rows() the next rows in
+// order. An interlaced file is decoded whole on the first read_rows() (Adam7
+// passes cover the image) and served from memory.
+class PngRowReader {
+ public:
+  static Result<std::unique_ptr<PngRowReader>> open(const std::filesystem::path& path);
+  ~PngRowReader();
+  PngRowReader(const PngRowReader&) = delete;
+  PngRowReader& operator=(const PngRowReader&) = delete;
+
+  const PngInfo& info() const noexcept { return info_; }
+  // GREY1/2/4/8/16, GREYA88/1616, RGB888/161616, RGBA8888/16161616 (a tRNS
+  // colour key becomes alpha), or INDEXED1/2/4/8 with palette().
+  const PixelFormat& format() const noexcept { return format_; }
+  const Palette* palette() const noexcept { return palette_ ? &*palette_ : nullptr; }
+  // The next rows.height() rows into `rows` (of format()). Fails for a
+  // corrupt file, and when a pixel's index is beyond the palette (the PNG
+  // specification's rule), naming the pixel in image coordinates. The
+  // warnings libpng gave so far are in info().warnings.
+  Result<bool> read_rows(const ImageView& rows);
+  // The chunks after the pixels (read after the last row).
+  Result<bool> finish();
+
+ private:
+  struct State;
+  explicit PngRowReader(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+  PngInfo info_;
+  PixelFormat format_;
+  std::optional<Palette> palette_;
+  std::size_t next_row_ = 0;
+};
+
 // Fails for a corrupt file, and when a pixel's index is beyond the palette
 // (the PNG specification's rule).
 Result<PngImage> read_png(const std::filesystem::path& path);
@@ -63,9 +98,33 @@ struct PngColourTag {
   std::optional<double> file_gamma;                 // gAMA
 };
 
-// Writes `image` — GREY1/2/4/8/16, GREYA88/1616, RGB888/161616,
-// RGBA8888/16161616 or INDEXED1/2/4/8 with a palette of at most 2^bits
-// entries — to `file`; `name` is the target's name for messages.
+// A PNG written row by row to `file` (`name` is the target's name for
+// messages): GREY1/2/4/8/16, GREYA88/1616, RGB888/161616, RGBA8888/16161616
+// or INDEXED1/2/4/8 with a palette of at most 2^bits entries.
+class PngRowWriter {
+ public:
+  static Result<std::unique_ptr<PngRowWriter>> create(const std::filesystem::path& file,
+                                                      const std::filesystem::path& name,
+                                                      std::size_t width, std::size_t height,
+                                                      const PixelFormat& format,
+                                                      const Palette* palette,
+                                                      const PngColourTag& tag);
+  ~PngRowWriter();
+  PngRowWriter(const PngRowWriter&) = delete;
+  PngRowWriter& operator=(const PngRowWriter&) = delete;
+
+  // The next rows, in order.
+  Result<bool> write_rows(const ConstImageView& rows);
+  // After the last row: the end of the file, flushed and closed.
+  Result<bool> finish();
+
+ private:
+  struct State;
+  explicit PngRowWriter(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
+
+// Writes `image` whole (PngRowWriter's formats).
 Result<bool> write_png(const std::filesystem::path& file, const std::filesystem::path& name,
                        const ConstImageView& image, const PngColourTag& tag);
 

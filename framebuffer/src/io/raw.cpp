@@ -7,6 +7,7 @@
 #include <string>
 
 #include "io/atomic_file.hpp"
+#include "io/raw_file.hpp"
 
 namespace colourconv::fb {
 
@@ -15,10 +16,7 @@ namespace {
 using io_detail::prefix;
 using io_detail::system_error_text;
 
-struct FileCloser {
-  void operator()(std::FILE* f) const noexcept { std::fclose(f); }
-};
-using File = std::unique_ptr<std::FILE, FileCloser>;
+using io_detail::File;
 
 }  // namespace
 
@@ -38,8 +36,10 @@ std::string describe_layout(const ImageLayout& layout) {
   return s;
 }
 
-Result<Image> read_raw(const std::filesystem::path& path, const ImageLayout& requested,
-                       std::uint64_t offset) {
+namespace io_detail {
+
+Result<File> open_raw_file(const std::filesystem::path& path, const ImageLayout& requested,
+                           std::uint64_t offset) {
   Result<ImageLayout> layout = make_layout(requested.width, requested.height, requested.format,
                                            requested.stride, requested.order);
   if (!layout) return Error{prefix(path) + layout.error().message};
@@ -55,15 +55,82 @@ Result<Image> read_raw(const std::filesystem::path& path, const ImageLayout& req
     return Error{path.string() + " is " + std::to_string(size) + " bytes, " +
                  std::to_string(needed) + " expected for " + describe_layout(*layout) +
                  (offset != 0 ? " at offset " + std::to_string(offset) : std::string())};
-  Result<Image> image = Image::make(*layout);
-  if (!image) return Error{prefix(path) + image.error().message};
   if (offset != 0 && std::fseek(file.get(), static_cast<long>(offset), SEEK_SET) != 0)
     return Error{prefix(path) + "cannot seek to offset " + std::to_string(offset) + ": " +
                  system_error_text(errno)};
+  return file;
+}
+
+Result<RawRows> RawRows::open(const std::filesystem::path& path, const ImageLayout& requested,
+                              std::uint64_t offset) {
+  Result<File> file = open_raw_file(path, requested, offset);
+  if (!file) return file.error();
+  RawRows r;
+  r.path_ = path;
+  r.file_ = std::move(*file);
+  r.layout_ = *make_layout(requested.width, requested.height, requested.format, requested.stride,
+                           requested.order);
+  r.padding_.resize(r.layout_.stride - r.layout_.row_bytes());
+  return r;
+}
+
+Result<bool> RawRows::read_row(std::byte* row) {
+  const std::size_t bytes = layout_.row_bytes();
+  if (std::fread(row, 1, bytes, file_.get()) != bytes)
+    return Error{prefix(path_) + "read error: " + system_error_text(errno)};
+  // The padding after every row but the last (which the file need not hold).
+  if (++next_ < layout_.height && !padding_.empty() &&
+      std::fread(padding_.data(), 1, padding_.size(), file_.get()) != padding_.size())
+    return Error{prefix(path_) + "read error: " + system_error_text(errno)};
+  return true;
+}
+
+Result<RawRowWriter> RawRowWriter::create(const std::filesystem::path& path,
+                                          const ImageLayout& layout, RawWrite mode) {
+  Result<TempFile> temp = TempFile::create(path);
+  if (!temp) return temp.error();
+  RawRowWriter w;
+  w.path_ = path;
+  w.temp_.emplace(std::move(*temp));
+  w.file_.reset(std::fopen(w.temp_->path().c_str(), "wb"));
+  if (!w.file_)
+    return Error{prefix(path) + "cannot open the temporary file: " + system_error_text(errno)};
+  w.layout_ = layout;
+  w.tight_ = mode == RawWrite::Tight;
+  if (!w.tight_) w.padding_.resize(layout.stride - layout.row_bytes());
+  return w;
+}
+
+Result<bool> RawRowWriter::write_row(const std::byte* row) {
+  const std::size_t bytes = layout_.row_bytes();
+  bool ok = std::fwrite(row, 1, bytes, file_.get()) == bytes;
+  if (ok && ++next_ < layout_.height && !padding_.empty())
+    ok = std::fwrite(padding_.data(), 1, padding_.size(), file_.get()) == padding_.size();
+  if (!ok) return Error{prefix(path_) + "write error: " + system_error_text(errno)};
+  return true;
+}
+
+Result<bool> RawRowWriter::commit() {
+  if (std::fclose(file_.release()) != 0)
+    return Error{prefix(path_) + "write error: " + system_error_text(errno)};
+  return temp_->commit();
+}
+
+}  // namespace io_detail
+
+Result<Image> read_raw(const std::filesystem::path& path, const ImageLayout& requested,
+                       std::uint64_t offset) {
+  Result<File> file = io_detail::open_raw_file(path, requested, offset);
+  if (!file) return file.error();
+  Result<Image> image = Image::make(*make_layout(
+      requested.width, requested.height, requested.format, requested.stride, requested.order));
+  if (!image) return Error{prefix(path) + image.error().message};
   // The whole strides where the file has them (the last row's padding too).
-  const std::size_t available =
-      static_cast<std::size_t>(std::min<std::uintmax_t>(image->bytes().size(), size - offset));
-  if (std::fread(image->bytes().data(), 1, available, file.get()) != available)
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  const std::size_t available = static_cast<std::size_t>(
+      std::min<std::uintmax_t>(image->bytes().size(), ec ? 0 : size - offset));
+  if (std::fread(image->bytes().data(), 1, available, file->get()) != available)
     return Error{prefix(path) + "read error: " + system_error_text(errno)};
   return image;
 }

@@ -60,6 +60,24 @@ TEST(IccProfile, EveryBuiltInSpaceRoundTripsToItself) {
   }
 }
 
+// The same space gives the same bytes on every call: the creation date in
+// the header (ICC.1:2010 §7.2.1, bytes 24–35) is the fixed 2000-01-01
+// 00:00:00 that lcms2 reads back, not the time of writing.
+TEST(IccProfile, AWrittenProfileHasAFixedDate) {
+  const RgbSpace p3 = *rgb_space_by_name("display-p3");
+  Result<std::vector<std::byte>> a = icc_profile_from_space(p3);
+  ASSERT_TRUE(a);
+  cmsHPROFILE h = cmsOpenProfileFromMem(a->data(), static_cast<cmsUInt32Number>(a->size()));
+  ASSERT_NE(h, nullptr);
+  struct tm when {};
+  ASSERT_TRUE(cmsGetHeaderCreationDateTime(h, &when));
+  cmsCloseProfile(h);
+  EXPECT_EQ(when.tm_year, 100);  // years since 1900
+  EXPECT_EQ(when.tm_mon, 0);
+  EXPECT_EQ(when.tm_mday, 1);
+  EXPECT_EQ(when.tm_hour + when.tm_min + when.tm_sec, 0);
+}
+
 TEST(IccProfile, TabulatedAndParametricCurvesComeBackAsTheirTransferFunctions) {
   for (const char* transfer : {"pq", "hlg", "lstar", "rec709-oetf", "rec2020-oetf", "gamma:1.8",
                                "gamma:2.6", "prophoto"}) {

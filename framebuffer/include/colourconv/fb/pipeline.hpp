@@ -105,6 +105,7 @@ struct ImageDescription {
 struct RunOptions {
   unsigned threads = 0;       // 0: every core; 1: the calling thread only
   ProgressCallback progress;  // empty: none; called from one thread at a time
+  std::size_t first_row = 0;  // the views' row 0 in messages (a strip of a larger image)
 };
 
 struct RunReport {

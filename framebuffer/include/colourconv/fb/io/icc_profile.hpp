@@ -37,7 +37,9 @@
 // parametric (ICC type 4, the IEC 61966-2-1 form) for sRGB, ProPhoto and the
 // Rec.709/Rec.2020 camera curves, a pure gamma (type 1) for gamma:G,
 // adobe-rgb (563/256), bt1886 (2.4 with Lb = 0) and linear, and a 4096-entry
-// table for L*, PQ and HLG. Its description is the space's name.
+// table for L*, PQ and HLG. Its description is the space's name, and its
+// creation date a fixed one (2000-01-01), so that equal spaces give equal
+// bytes and a written image file is the same on every run.
 //
 // Example: icc_profile_from_space(*rgb_space_by_name("display-p3")) is about
 // 600 bytes; space_from_icc of it gives the space named "display-p3" with the
