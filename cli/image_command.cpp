@@ -195,7 +195,21 @@ DitherOptions dither_options(const Options& o, const ConvertOptions& convert_opt
   d.blue_noise_seed = o.seed;
   d.luma = convert_options.luma;
   d.luma_domain = convert_options.luma_domain;
+  d.threads = convert_options.threads;
   return d;
+}
+
+// The colours of n levels in each of R, G and B (dither.hpp's codes
+// round(k·255/(n − 1))), as a palette of n³ entries, for n³ ≤ 256.
+Palette level_palette(int n) {
+  std::vector<std::uint8_t> codes;
+  for (int k = 0; k < n; ++k)
+    codes.push_back(static_cast<std::uint8_t>((k * 510 + n - 1) / (2 * (n - 1))));
+  std::vector<Rgba8> entries;
+  for (std::uint8_t r : codes)
+    for (std::uint8_t g : codes)
+      for (std::uint8_t b : codes) entries.push_back({r, g, b, 255});
+  return take(Palette::make(std::move(entries)));
 }
 
 // Dithering options that the method or target in hand would not use are
@@ -432,11 +446,12 @@ int run(const Options& o) {
                                     {convert_options.threads, [&](double f) { progress.set(f); }}));
     }
     print_notes();
-    if (!raw_out) {
-      if (written.converted) report.text("stored_as", std::string(written.format.name));
-      report.text("space_tag", written.space_tag);
-    }
-    describe(report, "out_", out_layout, out, o.out);
+    if (!raw_out) report.text("space_tag", written.space_tag);
+    const ImageDescription& stored = writer->stored();
+    describe(
+        report, "out_",
+        raw_out ? out_layout : take(make_layout(reader->width(), reader->height(), stored.format)),
+        stored, o.out);
     if (o.describe || o.output.json) report.write(stdout, o.output);
     return 0;
   }
@@ -510,6 +525,14 @@ int run(const Options& o) {
       Progress progress("dithering");
       Image dithered = take(dither(in_space, target, d));
       dithered.set_space(space);
+      // An opaque result of at most 256 colours, n levels in each channel,
+      // goes into a PNG as the indexed image it is (at the smallest depth
+      // that holds the n³ colours), unless --format says otherwise.
+      if (target.kind == DitherTarget::Kind::Levels && !dithered.format().has_alpha() &&
+          dithered.format().is_rgb() && o.format.empty() && !is_raw_name(o.out) &&
+          target.levels * target.levels * target.levels <= 256 && file_type_by_extension(o.out) &&
+          *file_type_by_extension(o.out) == FileType::PNG)
+        palette = level_palette(target.levels);
       if (o.describe || o.output.json) {
         // A grey result is judged against the grey of the original (its
         // colour was given up by the target, not by the dithering).
@@ -537,14 +560,27 @@ int run(const Options& o) {
   const PixelFormat format = output_format(o, image.format(), palette.has_value(), format_is_input);
 
   const bool raw_out = is_raw_name(o.out);
+  const bool cycling = !o.cycles.empty() || o.frames > 0;
   const ScanOrder out_order = take(scan_order_by_name(o.scan), "--scan");
-  Image out = take(Image::make(image.width(), image.height(), format, raw_out ? o.stride : 0,
-                               raw_out ? out_order : ScanOrder::linear()));
-  out.set_space(space);
+  std::shared_ptr<const Palette> out_palette;
   if (palette)
-    out.set_palette(*palette);
+    out_palette = std::make_shared<const Palette>(*palette);
   else if (format.is_indexed() && image.palette())
-    out.set_palette(*image.palette());
+    out_palette = std::make_shared<const Palette>(*image.palette());
+  // A file is converted once, straight to what its type stores.
+  std::optional<ImageWriter> writer;
+  ImageDescription target{format, space, format.is_indexed() ? out_palette : nullptr};
+  if (!raw_out && !cycling) {
+    WriteOptions w;
+    w.convert = convert_options;
+    w.jpeg_quality = o.jpeg_quality;
+    writer.emplace(take(ImageWriter::create(o.out, image.width(), image.height(), target, w)));
+    target = writer->stored();
+  }
+  Image out = take(Image::make(image.width(), image.height(), target.format, raw_out ? o.stride : 0,
+                               raw_out ? out_order : ScanOrder::linear()));
+  out.set_space(target.space);
+  if (target.palette) out.set_palette(*target.palette);
   {
     Progress progress("converting");
     ConvertOptions with_progress = convert_options;
@@ -560,7 +596,7 @@ int run(const Options& o) {
   }
 
   // Write: cycling frames, a raw dump, or a file.
-  if (!o.cycles.empty() || o.frames > 0) {
+  if (cycling) {
     if (!out.palette()) throw InputError("--cycle needs an indexed output (give --palette)");
     if (o.cycles.empty()) throw InputError("--frames needs --cycle START:END:STEPS");
     std::vector<CycleSpec> specs;
@@ -585,14 +621,8 @@ int run(const Options& o) {
   } else if (raw_out) {
     take(write_raw(o.out, std::as_const(out).view()));
   } else {
-    WriteOptions w;
-    w.convert = convert_options;
-    w.jpeg_quality = o.jpeg_quality;
-    const WriteReport written = take(write_image(o.out, std::as_const(out).view(), w));
-    if (written.converted) {
-      report.text("stored_as", std::string(written.format.name));
-    }
-    report.text("space_tag", written.space_tag);
+    take(writer->write_rows(std::as_const(out).view()));
+    report.text("space_tag", take(writer->finish()).space_tag);
   }
   describe(report, "out_", std::as_const(out).view(), o.out);
   if (quality) {

@@ -490,7 +490,7 @@ Result<Image> dither(ConstImageView image, const DitherTarget& target,
     const float spread = plan.palette ? static_cast<float>(options.palette_spread.value_or(
                                             default_spread(plan.palette->entries)))
                                       : 0.0f;
-    ran = detail::run_ordered(*source, sink, plan, *thresholds, spread);
+    ran = detail::run_ordered(*source, sink, plan, *thresholds, spread, options.threads);
   }
   if (!ran) return ran.error();
   return out;

@@ -77,6 +77,24 @@ TEST_F(Dither, LevelsPerChannelWriteOnlyThoseLevels) {
   }
 }
 
+// Two levels a channel make 8 colours: into a PNG they go as a 4-bit
+// indexed image of exactly those colours, with the same pixels as the RGB
+// dump (read back), and the report names the format stored.
+TEST_F(Dither, FewLevelsPerChannelAreWrittenAsAnIndexedPng) {
+  const fs::path png = dir_ / "l.png", raw = dir_ / "l.raw";
+  const Outcome r =
+      run({"image", ppm().string(), png.string(), "--dither", "bayer8", "--levels", "2", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(json(r)["out_format"], "INDEXED4");
+  EXPECT_EQ(json(r)["out_palette"], 8);
+  ASSERT_EQ(
+      run({"image", ppm().string(), raw.string(), "--dither", "bayer8", "--levels", "2"}).status,
+      0);
+  const fs::path back = dir_ / "back.raw";
+  ASSERT_EQ(run({"image", png.string(), back.string(), "--format", "RGB888"}).status, 0);
+  EXPECT_EQ(read_file(back), read_file(raw));
+}
+
 TEST_F(Dither, ToAPaletteEmitsOnlyItsEntries) {
   const fs::path out = dir_ / "idx.raw";
   const Outcome r = run({"image", ppm().string(), out.string(), "--dither", "jarvis-judice-ninke",

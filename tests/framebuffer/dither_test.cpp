@@ -879,5 +879,32 @@ TEST(Dither, BadInputGivesAClearError) {
   expect_error(dither(indexed.view(), DitherTarget::grey(2), {}), "no palette");
 }
 
+// Ordered dithering runs strips of rows on the workers: every ordered
+// method, to grey, levels, a packed format and a palette, gives the bytes of
+// one thread on 2, 3 and 8. The image is 300 rows, so there are several
+// strips of 64 rows and a shorter last one.
+TEST(Dither, OrderedGivesTheSameBytesOnEveryThreadCount) {
+  const Image photo = test::photo_like_image(97, 300, 9);
+  const DitherTarget targets[] = {DitherTarget::grey(2), DitherTarget::per_channel(3),
+                                  DitherTarget::pixel_format(formats::RGB565),
+                                  DitherTarget::to_palette(*builtin_palette("ega"))};
+  for (const DitherMethodInfo& m : dither_methods()) {
+    if (m.family != DitherFamily::Ordered) continue;
+    for (const DitherTarget& target : targets) {
+      DitherOptions o = with(m.method, DitherDomain::Encoded);
+      o.threads = 1;
+      const Result<Image> one = dither(photo.view(), target, o);
+      ASSERT_TRUE(one) << m.name;
+      for (unsigned threads : {2u, 3u, 8u}) {
+        o.threads = threads;
+        const Result<Image> many = dither(photo.view(), target, o);
+        ASSERT_TRUE(many);
+        EXPECT_TRUE(std::equal(one->bytes().begin(), one->bytes().end(), many->bytes().begin()))
+            << m.name << " on " << threads << " threads";
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace colourconv::fb

@@ -63,8 +63,9 @@ Result<bool> run_error_diffusion(RowSource& source, RowSink& sink, const EngineP
                                  DiffusionKernelId kernel, bool serpentine, float amount);
 
 // `spread`: the reach of the threshold for a palette target (ignored for
-// levels).
-Result<bool> run_ordered(RowSource& source, RowSink& sink, const EnginePlan& plan,
-                         const ThresholdRows& thresholds, float spread);
+// levels). Rows run on `threads` workers (strips.hpp), each strip with its
+// own copy of `source` and `sink`.
+Result<bool> run_ordered(const RowSource& source, const RowSink& sink, const EnginePlan& plan,
+                         const ThresholdRows& thresholds, float spread, unsigned threads);
 
 }  // namespace colourconv::fb::detail

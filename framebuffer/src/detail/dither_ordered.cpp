@@ -1,10 +1,13 @@
 // The ordered-dithering engine: each pixel on its own, against the
 // threshold of its place in the mask or screen (dither.hpp gives the rule).
 #include <algorithm>
+#include <mutex>
+#include <optional>
 #include <utility>
 #include <vector>
 
 #include "detail/dither_engines.hpp"
+#include "detail/strips.hpp"
 
 namespace colourconv::fb::detail {
 
@@ -88,34 +91,51 @@ void palette_row(const PaletteLevels& p, float spread, const float* in, const fl
 
 }  // namespace
 
-Result<bool> run_ordered(RowSource& source, RowSink& sink, const EnginePlan& plan,
-                         const ThresholdRows& thresholds, float spread) {
-  const std::size_t w = source.width(), h = source.height();
+Result<bool> run_ordered(const RowSource& source_plan, const RowSink& sink_plan,
+                         const EnginePlan& plan, const ThresholdRows& thresholds, float spread,
+                         unsigned threads) {
+  const std::size_t w = source_plan.width(), h = source_plan.height();
   const std::size_t C = static_cast<std::size_t>(plan.channels);
-  std::vector<float> wanted(w * C), alpha(source.has_alpha() ? w : 0), t(w);
-  std::vector<std::uint16_t> levels(plan.palette ? 0 : w * C);
-  std::vector<std::uint8_t> indices(plan.palette ? w : 0);
   bool two = true;
   for (std::size_t c = 0; c < C; ++c) two = two && plan.levels[c].size() == 2;
-  for (std::size_t y = 0; y < h; ++y) {
-    Result<bool> ok = source.read(y, wanted.data(), alpha.empty() ? nullptr : alpha.data());
-    if (!ok) return ok;
-    thresholds.fill(y, t.data(), w);
-    if (plan.palette) {
-      palette_row(*plan.palette, spread, wanted.data(), t.data(), indices.data(), w);
-      sink.write_indices(y, indices.data());
-      continue;
+  // Every pixel is on its own: strips of rows run on the workers, each with
+  // its own source and sink (they hold row buffers). A failure (an index
+  // beyond the palette) is reported for the first failing row.
+  const std::size_t rows_per_strip = strip_rows(w);
+  const std::size_t strips = (h + rows_per_strip - 1) / rows_per_strip;
+  std::mutex failure_mutex;
+  std::optional<std::pair<std::size_t, Error>> failure;
+  run_strips(strips, threads, [&](std::size_t begin, std::size_t end) {
+    RowSource source = source_plan;
+    RowSink sink = sink_plan;
+    std::vector<float> wanted(w * C), alpha(source.has_alpha() ? w : 0), t(w);
+    std::vector<std::uint16_t> levels(plan.palette ? 0 : w * C);
+    std::vector<std::uint8_t> indices(plan.palette ? w : 0);
+    for (std::size_t y = begin * rows_per_strip; y < std::min(h, end * rows_per_strip); ++y) {
+      Result<bool> ok = source.read(y, wanted.data(), alpha.empty() ? nullptr : alpha.data());
+      if (!ok) {
+        const std::lock_guard lock(failure_mutex);
+        if (!failure || y < failure->first) failure.emplace(y, ok.error());
+        return;
+      }
+      thresholds.fill(y, t.data(), w);
+      if (plan.palette) {
+        palette_row(*plan.palette, spread, wanted.data(), t.data(), indices.data(), w);
+        sink.write_indices(y, indices.data());
+        continue;
+      }
+      if (two && C == 1)
+        two_levels_row<1>(plan, wanted.data(), t.data(), levels.data(), w);
+      else if (two)
+        two_levels_row<3>(plan, wanted.data(), t.data(), levels.data(), w);
+      else if (C == 1)
+        levels_row<1>(plan, wanted.data(), t.data(), levels.data(), w);
+      else
+        levels_row<3>(plan, wanted.data(), t.data(), levels.data(), w);
+      sink.write_levels(y, levels.data(), alpha.empty() ? nullptr : alpha.data());
     }
-    if (two && C == 1)
-      two_levels_row<1>(plan, wanted.data(), t.data(), levels.data(), w);
-    else if (two)
-      two_levels_row<3>(plan, wanted.data(), t.data(), levels.data(), w);
-    else if (C == 1)
-      levels_row<1>(plan, wanted.data(), t.data(), levels.data(), w);
-    else
-      levels_row<3>(plan, wanted.data(), t.data(), levels.data(), w);
-    sink.write_levels(y, levels.data(), alpha.empty() ? nullptr : alpha.data());
-  }
+  });
+  if (failure) return failure->second;
   return true;
 }
 

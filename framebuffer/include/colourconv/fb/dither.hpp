@@ -118,7 +118,7 @@
 // Pre-multiplied sources are un-premultiplied first, as convert() does.
 //
 // Deterministic: the same input and options give the same bytes on every run
-// (no random numbers, no threads, no dependence on the CPU's SIMD level).
+// and thread count (no random numbers, no dependence on the CPU's SIMD level).
 // 8-bit sources are decoded through tables; every other format through
 // convert() to float RGBA, which gives the same values for the same colours
 // (tested: RGB888 and its widening to RGB161616 dither identically).
@@ -271,6 +271,11 @@ struct DitherOptions {
   // Colour → grey for grey targets, as convert() (ConvertOptions) does it.
   LumaWeights luma = LumaWeights::Space;
   LumaDomain luma_domain = LumaDomain::Linear;
+
+  // Ordered dithering: workers for strips of rows (pipeline.hpp's
+  // RunOptions::threads; 0 every core); the bytes are the same for every
+  // count. Error diffusion runs on the calling thread.
+  unsigned threads = 0;
 };
 
 // The domain a method works in under these options.
