@@ -114,7 +114,7 @@ int run(const Options& o) {
   if (with_colour && (options.x != 0 || options.y != 0))
     throw InputError("--offset places a foreground image: a --colour covers all of BG");
   options.opacity = parse_opacity(o.opacity);
-  options.domain = o.linear ? CompositeDomain::Linear : CompositeDomain::Encoded;
+  options.domain = o.linear ? Domain::Linear : Domain::Encoded;
   options.convert.threads = o.threads;
   const std::optional<RgbaF> colour =
       with_colour ? std::optional<RgbaF>(parse_colour(o.colour)) : std::nullopt;
@@ -148,7 +148,7 @@ int run(const Options& o) {
   report.text("op", std::string(composite_operator_name(options.op)));
   report.numbers("offset", {static_cast<double>(options.x), static_cast<double>(options.y)});
   report.number("opacity", options.opacity);
-  report.text("domain", std::string(composite_domain_name(options.domain)));
+  report.text("domain", std::string(domain_name(options.domain)));
   if (done.width == 0) {
     report.undefined("overlap");
   } else {

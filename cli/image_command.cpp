@@ -178,8 +178,8 @@ DitherOptions dither_options(const Options& o, const ConvertOptions& convert_opt
   d.method = take(dither_method_by_name(o.dither), "--dither");
   if (o.dither_encoded && o.dither_linear)
     throw InputError("--encoded and --linear: choose one domain for dithering");
-  if (o.dither_encoded) d.domain = DitherDomain::Encoded;
-  if (o.dither_linear) d.domain = DitherDomain::Linear;
+  if (o.dither_encoded) d.domain = Domain::Encoded;
+  if (o.dither_linear) d.domain = Domain::Linear;
   d.serpentine = o.serpentine;
   d.amount = diffusion_amount(o.amount);
   if (o.halftone != 0 && d.method != DitherMethod::Halftone)
@@ -355,7 +355,7 @@ int run(const Options& o) {
   const ConvertOptions convert_options = [&] {
     ConvertOptions c;
     c.luma = luma_by_name(o.luma);
-    c.luma_domain = o.luma_encoded ? LumaDomain::Encoded : LumaDomain::Linear;
+    c.luma_domain = o.luma_encoded ? Domain::Encoded : Domain::Linear;
     c.adaptation = take(adaptation_method_by_name(o.adapt), "--adapt");
     // --match gamma-rgb, linear-rgb and rgb exist for dithering only, where
     // one of them is the default (dither.hpp says why); quantising stays in
@@ -509,9 +509,8 @@ int run(const Options& o) {
       const DitherOptions d = dither_options(o, convert_options);
       report.text("dither", std::string(dither_method_info(d.method).name));
       // Plates are screened from code values (screen_CMYK), whatever the default.
-      report.text("dither_domain", !o.separations && dither_domain(d) == DitherDomain::Linear
-                                       ? "linear"
-                                       : "encoded");
+      report.text("dither_domain",
+                  !o.separations && dither_domain(d) == Domain::Linear ? "linear" : "encoded");
       if (o.separations) return write_separations(o, in_space, d, report);
       if (!o.angles.empty()) throw InputError("--angles goes with --separations");
       const DitherTarget target =

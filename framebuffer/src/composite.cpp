@@ -232,8 +232,7 @@ Result<CompositeReport> general(const ForegroundRows<T>& fg_rows, ImageView bg,
   const PixelFormat& bf = bg.format();
   const bool bg_pre = bf.alpha == AlphaKind::Premultiplied;
   const PixelFormat& in_format = bg_pre ? Working<T>::pre : Working<T>::straight;
-  const TransferFunction* linear =
-      o.domain == CompositeDomain::Linear ? &bg.space().transfer : nullptr;
+  const TransferFunction* linear = o.domain == Domain::Linear ? &bg.space().transfer : nullptr;
   const Segment s = segment(bf, area.x, area.width);
   // The plans into the working form and back, built once for every row.
   const ImageDescription bg_end = ImageDescription::of(bg), working{in_format, bg.space(), nullptr};
@@ -319,8 +318,7 @@ ForegroundRows<T> image_rows(const ConstImageView& fg, const ImageView& bg, std:
   const PixelFormat& ff = fg.format();
   const bool fg_pre = ff.alpha == AlphaKind::Premultiplied;
   const Segment s = segment(ff, fx, w);
-  const TransferFunction* linear =
-      o.domain == CompositeDomain::Linear ? &bg.space().transfer : nullptr;
+  const TransferFunction* linear = o.domain == Domain::Linear ? &bg.space().transfer : nullptr;
   const RgbSpace space = bg.space();
   const PixelFormat& working = fg_pre ? Working<T>::pre : Working<T>::straight;
   // Built once for every row; a failure is reported by the first row.
@@ -353,7 +351,7 @@ ForegroundRows<T> colour_rows(const RgbaF& colour, const ImageView& bg, std::siz
   std::array<T, 4> pixel;
   if constexpr (std::is_same_v<T, float>) {
     RgbaF c = colour;
-    if (o.domain == CompositeDomain::Linear) {
+    if (o.domain == Domain::Linear) {
       const TransferFunction& tf = bg.space().transfer;
       c.r = static_cast<float>(tf.decode(c.r)), c.g = static_cast<float>(tf.decode(c.g)),
       c.b = static_cast<float>(tf.decode(c.b));
@@ -430,10 +428,6 @@ std::vector<std::string> composite_operator_names() {
   return names;
 }
 
-std::string_view composite_domain_name(CompositeDomain domain) noexcept {
-  return domain == CompositeDomain::Linear ? "linear" : "encoded";
-}
-
 // --- rows --------------------------------------------------------------------------
 
 void composite_row(CompositeOperator op, std::span<const float> fg, std::span<float> bg) noexcept {
@@ -470,7 +464,7 @@ Result<CompositeReport> composite(ConstImageView fg, ImageView bg, const Composi
   CompositeReport area{"none", sx.bg_first, sy.bg_first, sx.length, sy.length};
   if (sx.length == 0 || sy.length == 0) return CompositeReport{"none", 0, 0, 0, 0};
 
-  const bool encoded = o.domain == CompositeDomain::Encoded || bg.space().transfer.is_linear();
+  const bool encoded = o.domain == Domain::Encoded || bg.space().transfer.is_linear();
   if (o.fast_paths && o.op == CompositeOperator::SrcOver && o.opacity == 1 && encoded &&
       same_encoding(fg.space(), bg.space())) {
     if (const auto fast = detail::find_src_over_kernel(fg.format(), bg.format(), o.simd)) {
@@ -504,7 +498,7 @@ Result<CompositeReport> composite(const RgbaF& colour, ImageView bg, const Compo
     return Error{"a colour to composite needs R, G, B and alpha from 0 to 1"};
   if (bg.width() == 0) return Error{"composite needs a background image, and it is empty"};
   const CompositeReport area{"", 0, 0, bg.width(), bg.height()};
-  if ((o.domain == CompositeDomain::Encoded || bg.space().transfer.is_linear()) &&
+  if ((o.domain == Domain::Encoded || bg.space().transfer.is_linear()) &&
       fits_8_bits(bg.format()) && !straight_alpha(bg))
     return general<std::uint8_t>(colour_rows<std::uint8_t>(colour, bg, bg.width(), o), bg, area, o);
   return general<float>(colour_rows<float>(colour, bg, bg.width(), o), bg, area, o);

@@ -139,7 +139,7 @@ Result<Shape> shape_of(const PixelFormat& source, bool has_alpha, const DitherTa
 // Levels at 8-bit codes, written as those codes in a field of `bits` (8, or
 // 1 for GREY1, where the codes are 0 and 255).
 LevelSet from_codes8(const std::vector<std::uint32_t>& codes, const TransferFunction& tf,
-                     DitherDomain domain, int bits = 8) {
+                     Domain domain, int bits = 8) {
   std::vector<float> values;
   std::vector<std::uint32_t> written;
   for (std::uint32_t c : codes) {
@@ -161,7 +161,7 @@ std::vector<std::uint32_t> even_codes(int n) {
 // A format field's levels: its codes k as convert() widens them to 8 bits
 // (bit replication), for fields of up to 8 bits; wider fields at their exact
 // values k/(2^b − 1) (dither.hpp).
-LevelSet format_levels(int b, const TransferFunction& tf, DitherDomain domain) {
+LevelSet format_levels(int b, const TransferFunction& tf, Domain domain) {
   std::vector<float> values;
   std::vector<std::uint32_t> codes;
   const std::uint32_t top = max_code(b);
@@ -194,7 +194,7 @@ detail::CodeCoordinates power_coordinates(const TransferFunction& tf, double exp
 }
 
 detail::PaletteLevels palette_levels(const Palette& palette, const RgbSpace& space,
-                                     PaletteMatch match, DitherDomain domain) {
+                                     PaletteMatch match, Domain domain) {
   detail::PaletteLevels p;
   if (match == PaletteMatch::EncodedRGB)
     p.rgb.emplace(palette, detail::code_value_coordinates());
@@ -317,12 +317,6 @@ std::optional<DiffusionKernelId> diffusion_kernel_of(DitherMethod method) noexce
   return static_cast<DiffusionKernelId>(i - kFirstDiffusion);
 }
 
-Result<DitherDomain> dither_domain_by_name(std::string_view name) {
-  if (detail::equal_ignoring_case(name, "linear")) return DitherDomain::Linear;
-  if (detail::equal_ignoring_case(name, "encoded")) return DitherDomain::Encoded;
-  return Error{"unknown dither domain '" + std::string(name) + "': expected linear or encoded"};
-}
-
 Result<PaletteMatch> palette_match_by_name(std::string_view name) {
   if (detail::equal_ignoring_case(name, "gamma-rgb")) return PaletteMatch::GammaRGB;
   if (detail::equal_ignoring_case(name, "linear-rgb")) return PaletteMatch::LinearRGB;
@@ -353,13 +347,13 @@ std::string_view palette_match_name(PaletteMatch match) noexcept {
 PaletteMatch dither_palette_match(const DitherTarget& target,
                                   const DitherOptions& options) noexcept {
   if (target.match) return *target.match;
-  if (dither_domain(options) == DitherDomain::Encoded) return PaletteMatch::EncodedRGB;
+  if (dither_domain(options) == Domain::Encoded) return PaletteMatch::EncodedRGB;
   return diffusion_kernel_of(options.method) ? PaletteMatch::GammaRGB : PaletteMatch::LinearRGB;
 }
 
-DitherDomain dither_domain(const DitherOptions& options) noexcept {
+Domain dither_domain(const DitherOptions& options) noexcept {
   if (options.domain) return *options.domain;
-  return diffusion_kernel_of(options.method) ? DitherDomain::Linear : DitherDomain::Encoded;
+  return diffusion_kernel_of(options.method) ? Domain::Linear : Domain::Encoded;
 }
 
 // --- targets --------------------------------------------------------------------------------
@@ -431,7 +425,7 @@ Result<Image> dither(ConstImageView image, const DitherTarget& target,
   const bool has_alpha = source_has_alpha(image);
   Result<Shape> shape = shape_of(image.format(), has_alpha, target);
   if (!shape) return shape.error();
-  const DitherDomain domain = dither_domain(options);
+  const Domain domain = dither_domain(options);
   const std::optional<DiffusionKernelId> kernel = diffusion_kernel_of(options.method);
 
   // Validate the ordered method's parameters before any work.
@@ -519,8 +513,8 @@ Result<CMYKPlanes> screen_CMYK(ConstImageView image, const CMYKScreenOptions& op
     if (!s) return Error{std::string("the ") + kInks[p] + " screen: " + s.error().message};
     screens[p].emplace(std::move(*s));
   }
-  Result<detail::RowSource> source = detail::RowSource::make(
-      image, 3, DitherDomain::Encoded, LumaWeights::Space, LumaDomain::Linear);
+  Result<detail::RowSource> source =
+      detail::RowSource::make(image, 3, Domain::Encoded, LumaWeights::Space, Domain::Linear);
   if (!source) return source.error();
 
   // Level 0 paper (full scale), level 1 ink (0): the plate as it prints.

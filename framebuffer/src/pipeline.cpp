@@ -232,7 +232,7 @@ Result<Pipeline> Pipeline::make(const ImageDescription& src, const ImageDescript
       plan->transform = std::move(*t);
     } else if (op == OpKind::Luma) {
       plan->luma_weights = luma_weights(dst.space, options.luma);
-      plan->linear_luma = options.luma_domain == LumaDomain::Linear;
+      plan->linear_luma = options.luma_domain == Domain::Linear;
     }
   }
   return Pipeline(std::move(plan));

@@ -91,7 +91,7 @@ void run_dither(benchmark::State& state, const DitherTarget& target, const Dithe
 DitherOptions options(DitherMethod method, std::int64_t encoded) {
   DitherOptions o;
   o.method = method;
-  o.domain = encoded ? DitherDomain::Encoded : DitherDomain::Linear;
+  o.domain = encoded ? Domain::Encoded : Domain::Linear;
   return o;
 }
 

@@ -455,7 +455,7 @@ TEST(CompositeImages, LinearLightDiffersFromEncodedValues) {
   Image linear = make_rgba(1, 1, RGBA8888, {0, 0, 0, 255});
   ASSERT_TRUE(composite(fg.view(), encoded.view()));
   CompositeOptions o;
-  o.domain = CompositeDomain::Linear;
+  o.domain = Domain::Linear;
   const auto r = composite(fg.view(), linear.view(), o);
   ASSERT_TRUE(r);
   EXPECT_EQ(r->path, "general/float");

@@ -468,7 +468,7 @@ TEST(Convert, GreyFromColourIsLuma) {
   ASSERT_TRUE(convert(src.view(), grey.view()));
   ConvertOptions video;
   video.luma = LumaWeights::Rec601;
-  video.luma_domain = LumaDomain::Encoded;
+  video.luma_domain = Domain::Encoded;
   Image luma = *Image::make(64, 64, GREY8);
   ASSERT_TRUE(convert(src.view(), luma.view(), video));
   for (std::size_t i = 0; i < colours.size(); ++i) {

@@ -39,7 +39,7 @@ const std::shared_ptr<const ThresholdMask>& blue_noise() {
   return mask;
 }
 
-DitherOptions with(DitherMethod method, std::optional<DitherDomain> domain = std::nullopt) {
+DitherOptions with(DitherMethod method, std::optional<Domain> domain = std::nullopt) {
   DitherOptions o;
   o.method = method;
   o.domain = domain;
@@ -154,15 +154,15 @@ TEST(DitherMethods, UnknownNamesAreErrorsThatListTheMethods) {
   EXPECT_NE(bad.error().message.find("unknown dither method 'floyd'"), std::string::npos);
   EXPECT_NE(bad.error().message.find("bayer16"), std::string::npos);
   EXPECT_NE(bad.error().message.find("sierra-lite"), std::string::npos);
-  EXPECT_TRUE(dither_domain_by_name("Linear"));
-  EXPECT_EQ(*dither_domain_by_name("encoded"), DitherDomain::Encoded);
-  EXPECT_FALSE(dither_domain_by_name("gamma"));
+  EXPECT_TRUE(domain_by_name("Linear"));
+  EXPECT_EQ(*domain_by_name("encoded"), Domain::Encoded);
+  EXPECT_FALSE(domain_by_name("gamma"));
 }
 
 TEST(DitherMethods, DefaultDomains) {
-  for (DitherMethod m : kDiffusionMethods) EXPECT_EQ(dither_domain(with(m)), DitherDomain::Linear);
-  for (DitherMethod m : kOrderedMethods) EXPECT_EQ(dither_domain(with(m)), DitherDomain::Encoded);
-  EXPECT_EQ(dither_domain(with(DitherMethod::Bayer8, DitherDomain::Linear)), DitherDomain::Linear);
+  for (DitherMethod m : kDiffusionMethods) EXPECT_EQ(dither_domain(with(m)), Domain::Linear);
+  for (DitherMethod m : kOrderedMethods) EXPECT_EQ(dither_domain(with(m)), Domain::Encoded);
+  EXPECT_EQ(dither_domain(with(DitherMethod::Bayer8, Domain::Linear)), Domain::Linear);
 }
 
 // --- the header's examples ------------------------------------------------------------
@@ -170,7 +170,7 @@ TEST(DitherMethods, DefaultDomains) {
 TEST(Dither, HeaderExampleFloydSteinbergRowOfFour) {
   const Image row = flat(formats::GREY8, 4, 1, {128});
   const Image out = *dither(row.view(), DitherTarget::grey(2),
-                            with(DitherMethod::FloydSteinberg, DitherDomain::Encoded));
+                            with(DitherMethod::FloydSteinberg, Domain::Encoded));
   EXPECT_EQ(bit(out, 0, 0), 1);
   EXPECT_EQ(bit(out, 1, 0), 0);
   EXPECT_EQ(bit(out, 2, 0), 1);
@@ -272,8 +272,8 @@ TEST(OrderedDither, ScreenExampleLightestDotIsTheCentrePixel) {
 TEST(OrderedDither, TheDomainsPlaceTheThresholdOnLightOrCodes) {
   const Image image = flat_grey32f(8, 8, 0.5f);
   const Image encoded = *dither(image.view(), DitherTarget::grey(2), with(DitherMethod::Bayer8));
-  const Image linear = *dither(image.view(), DitherTarget::grey(2),
-                               with(DitherMethod::Bayer8, DitherDomain::Linear));
+  const Image linear =
+      *dither(image.view(), DitherTarget::grey(2), with(DitherMethod::Bayer8, Domain::Linear));
   const double l = sRGB_decode(0.5);
   std::size_t expected = 0;
   for (int r = 0; r < 64; ++r) expected += l > (r + 0.5) / 64;
@@ -289,7 +289,7 @@ TEST(Dither, ToNLevelsEmitsOnlyTheNLevels) {
   for (int n : {2, 3, 5, 7, 16, 100, 256})
     for (DitherMethod m : {DitherMethod::FloydSteinberg, DitherMethod::Sierra, DitherMethod::Bayer8,
                            DitherMethod::BlueNoise, DitherMethod::Threshold})
-      for (DitherDomain d : {DitherDomain::Linear, DitherDomain::Encoded}) {
+      for (Domain d : {Domain::Linear, Domain::Encoded}) {
         SCOPED_TRACE(name_of(m) + " n " + std::to_string(n));
         const std::set<unsigned> allowed = even_codes(n);
         const Image rgb = *dither(photo.view(), DitherTarget::per_channel(n), with(m, d));
@@ -319,7 +319,7 @@ TEST(Dither, ToAPaletteEmitsOnlyPaletteEntries) {
     for (DitherMethod m :
          {DitherMethod::FloydSteinberg, DitherMethod::Atkinson, DitherMethod::JarvisJudiceNinke,
           DitherMethod::Bayer8, DitherMethod::BlueNoise})
-      for (DitherDomain d : {DitherDomain::Linear, DitherDomain::Encoded})
+      for (Domain d : {Domain::Linear, Domain::Encoded})
         for (PaletteMatch match :
              {PaletteMatch::GammaRGB, PaletteMatch::LinearRGB, PaletteMatch::EncodedRGB,
               PaletteMatch::OKLab, PaletteMatch::CIELAB}) {
@@ -355,7 +355,7 @@ TEST(Dither, EncodedRGBMatchIsTheNearestEntryByCodeDistance) {
       for (std::size_t i = 0; i < size; ++i) entries.push_back({next(), next(), next(), 255});
     }
     const Palette palette = *Palette::make(entries);
-    for (DitherDomain d : {DitherDomain::Linear, DitherDomain::Encoded}) {
+    for (Domain d : {Domain::Linear, Domain::Encoded}) {
       DitherOptions o = with(DitherMethod::FloydSteinberg, d);
       o.amount = 0;
       const Image out =
@@ -407,7 +407,7 @@ TEST(Dither, GammaRGBMatchIsTheNearestEntryInLinearLightToThePower0_5499) {
     std::vector<Rgba8> entries;
     for (std::size_t i = 0; i < size; ++i) entries.push_back({next(), next(), next(), 255});
     const Palette palette = *Palette::make(entries);
-    DitherOptions o = with(DitherMethod::FloydSteinberg, DitherDomain::Linear);
+    DitherOptions o = with(DitherMethod::FloydSteinberg, Domain::Linear);
     o.amount = 0;
     const Image out =
         *dither(image.view(), DitherTarget::to_palette(palette, PaletteMatch::GammaRGB), o);
@@ -435,7 +435,7 @@ TEST(Dither, GammaRGBMatchIsTheNearestEntryInLinearLightToThePower0_5499) {
     EXPECT_GE(exact, 128 * 64 * 99 / 100) << "the rounding decides only near-ties";
     // The default of linear light; code values choose by EncodedRGB.
     EXPECT_TRUE(same_pixels(out, *dither(image.view(), DitherTarget::to_palette(palette), o)));
-    DitherOptions encoded = with(DitherMethod::FloydSteinberg, DitherDomain::Encoded);
+    DitherOptions encoded = with(DitherMethod::FloydSteinberg, Domain::Encoded);
     encoded.amount = 0;
     EXPECT_TRUE(
         same_pixels(*dither(image.view(), DitherTarget::to_palette(palette), encoded),
@@ -456,11 +456,11 @@ TEST(Dither, GammaRGBMatchIsTheNearestEntryInLinearLightToThePower0_5499) {
 TEST(Dither, OrderedToBlackAndWhiteIsTheOneBitRuleInEitherDomain) {
   const Palette mono = *Palette::make({{0, 0, 0, 255}, {255, 255, 255, 255}});
   for (DitherMethod m : {DitherMethod::Bayer8, DitherMethod::BlueNoise, DitherMethod::Halftone})
-    for (DitherDomain d : {DitherDomain::Linear, DitherDomain::Encoded}) {
-      SCOPED_TRACE(name_of(m) + (d == DitherDomain::Linear ? " linear" : " encoded"));
+    for (Domain d : {Domain::Linear, Domain::Encoded}) {
+      SCOPED_TRACE(name_of(m) + (d == Domain::Linear ? " linear" : " encoded"));
       const DitherOptions o = with(m, d);
       EXPECT_EQ(dither_palette_match(DitherTarget::to_palette(mono), o),
-                d == DitherDomain::Linear ? PaletteMatch::LinearRGB : PaletteMatch::EncodedRGB);
+                d == Domain::Linear ? PaletteMatch::LinearRGB : PaletteMatch::EncodedRGB);
       for (const std::uint8_t code : {0, 255, 128, 40, 200}) {
         const Image grey = flat(formats::RGB888, 64, 64, {code, code, code});
         const Image out = *dither(grey.view(), DitherTarget::to_palette(mono), o);
@@ -486,7 +486,7 @@ TEST(Dither, ErrorTowardAColourNoEntryReachesIsDropped) {
   Image tall = *Image::make(90, 12, formats::RGB888);  // 11 black rows, then the photo's row
   std::memcpy(tall.view().row(11), photo.view().row(0), 90 * 3);
   for (DitherMethod m : {DitherMethod::FloydSteinberg, DitherMethod::JarvisJudiceNinke})
-    for (DitherDomain d : {DitherDomain::Linear, DitherDomain::Encoded}) {
+    for (Domain d : {Domain::Linear, Domain::Encoded}) {
       const Image alone = *dither(photo.view(), DitherTarget::to_palette(greys), with(m, d));
       const Image below = *dither(tall.view(), DitherTarget::to_palette(greys), with(m, d));
       for (std::size_t y = 0; y < 11; ++y)
@@ -504,7 +504,7 @@ TEST(Dither, ToRGB565EqualsPackingADitherToItsLevelSet) {
       DitherTarget::code_levels({replicated_codes(5), replicated_codes(6), replicated_codes(5)});
   for (DitherMethod m : {DitherMethod::FloydSteinberg, DitherMethod::Stucki, DitherMethod::Bayer8,
                          DitherMethod::BlueNoise})
-    for (DitherDomain d : {DitherDomain::Linear, DitherDomain::Encoded})
+    for (Domain d : {Domain::Linear, Domain::Encoded})
       for (bool serpentine : {false, true}) {
         SCOPED_TRACE(name_of(m));
         DitherOptions o = with(m, d);
@@ -530,7 +530,7 @@ TEST(Dither, EveryRGB565ValueWidenedToRGB888ComesBackUnchanged) {
   const Image rgb = converted(words, formats::RGB888);
   for (DitherMethod m : {DitherMethod::FloydSteinberg, DitherMethod::JarvisJudiceNinke,
                          DitherMethod::Atkinson, DitherMethod::Bayer8, DitherMethod::Screen})
-    for (DitherDomain d : {DitherDomain::Linear, DitherDomain::Encoded}) {
+    for (Domain d : {Domain::Linear, Domain::Encoded}) {
       SCOPED_TRACE(name_of(m));
       const Image back =
           *dither(rgb.view(), DitherTarget::pixel_format(formats::RGB565), with(m, d));
@@ -556,7 +556,7 @@ TEST(Dither, AFlatColourExactlyRepresentableInThePackedFormatPassesThrough) {
     const Image image = flat(formats::RGBA8888, 40, 30, {c.r, c.g, c.b, c.a});
     for (DitherMethod m :
          {DitherMethod::FloydSteinberg, DitherMethod::Sierra, DitherMethod::Bayer4})
-      for (DitherDomain d : {DitherDomain::Linear, DitherDomain::Encoded}) {
+      for (Domain d : {Domain::Linear, Domain::Encoded}) {
         const Image out = *dither(image.view(), DitherTarget::pixel_format(c.format), with(m, d));
         ASSERT_EQ(out.format(), c.format);
         for (std::size_t y = 0; y < 30; ++y)
@@ -647,8 +647,8 @@ TEST(Dither, StridedReorderedAndWidenedInputsGiveTheSameResult) {
   for (const DitherTarget& t : targets)
     for (DitherMethod m :
          {DitherMethod::FloydSteinberg, DitherMethod::Burkes, DitherMethod::Bayer4})
-      for (DitherDomain d : {DitherDomain::Linear, DitherDomain::Encoded})
-        for (LumaDomain luma : {LumaDomain::Linear, LumaDomain::Encoded}) {
+      for (Domain d : {Domain::Linear, Domain::Encoded})
+        for (Domain luma : {Domain::Linear, Domain::Encoded}) {
           SCOPED_TRACE(name_of(m) + " target kind " + std::to_string(static_cast<int>(t.kind)));
           DitherOptions o = with(m, d);
           o.serpentine = true;
@@ -891,7 +891,7 @@ TEST(Dither, OrderedGivesTheSameBytesOnEveryThreadCount) {
   for (const DitherMethodInfo& m : dither_methods()) {
     if (m.family != DitherFamily::Ordered) continue;
     for (const DitherTarget& target : targets) {
-      DitherOptions o = with(m.method, DitherDomain::Encoded);
+      DitherOptions o = with(m.method, Domain::Encoded);
       o.threads = 1;
       const Result<Image> one = dither(photo.view(), target, o);
       ASSERT_TRUE(one) << m.name;

@@ -160,7 +160,7 @@ double lost_weight(const DiffusionKernel& k, std::size_t w, std::size_t h, bool 
   return lost;
 }
 
-DitherOptions diffusion(DitherMethod method, DitherDomain domain, bool serpentine = false,
+DitherOptions diffusion(DitherMethod method, Domain domain, bool serpentine = false,
                         double amount = 1.0) {
   DitherOptions o;
   o.method = method;
@@ -176,8 +176,8 @@ DitherMethod method_of(std::size_t kernel) {
 
 // The wanted value in the domain: the code as an encoded value, or decoded
 // by the library's sRGB transfer function.
-double in_domain(double encoded, DitherDomain domain) {
-  return domain == DitherDomain::Encoded ? encoded : sRGB_decode(encoded);
+double in_domain(double encoded, Domain domain) {
+  return domain == Domain::Encoded ? encoded : sRGB_decode(encoded);
 }
 
 constexpr std::uint8_t kCodes[] = {16, 64, 100, 128, 160, 200, 240};
@@ -188,13 +188,13 @@ TEST(ErrorDiffusion, AFlatGreyKeepsItsMeanInTheDomainItDiffusesIn) {
   for (std::size_t k = 0; k < diffusion_kernels().size(); ++k) {
     const DiffusionKernel& kernel = diffusion_kernels()[k];
     if (kernel.weight_sum() != kernel.divisor) continue;  // Atkinson: below
-    for (DitherDomain domain : {DitherDomain::Encoded, DitherDomain::Linear})
+    for (Domain domain : {Domain::Encoded, Domain::Linear})
       for (bool serpentine : {false, true}) {
         const double bound =
             0.5 * lost_weight(kernel, kPatch, kPatch, serpentine) / (kPatch * kPatch) + kFloatSlack;
         for (std::uint8_t code : kCodes) {
           SCOPED_TRACE(std::string(kernel.name) + (serpentine ? " serpentine" : "") +
-                       (domain == DitherDomain::Linear ? " linear" : " encoded") + " code " +
+                       (domain == Domain::Linear ? " linear" : " encoded") + " code " +
                        std::to_string(code));
           const Image image = flat_grey8(kPatch, kPatch, code);
           Result<Image> out = dither(image.view(), DitherTarget::grey(2),
@@ -231,7 +231,7 @@ TEST(ErrorDiffusion, TheEngineSpreadsEachKernelsFootprint) {
       const float impulse = 0.69f;
       std::memcpy(image.view().row(y0) + 4 * kX, &impulse, 4);
       Result<Image> out =
-          dither(image.view(), target, diffusion(method_of(k), DitherDomain::Encoded, serpentine));
+          dither(image.view(), target, diffusion(method_of(k), Domain::Encoded, serpentine));
       ASSERT_TRUE(out) << out.error().message;
       ASSERT_EQ(out->format(), formats::RGB888);
       std::map<std::pair<long, long>, double> want;  // (x, y) → expected code
@@ -264,9 +264,9 @@ TEST(ErrorDiffusion, ABlackAndWhitePaletteKeepsTheMeanToo) {
   const DiffusionKernel& fs = diffusion_kernels()[0];
   const double bound =
       0.72 * lost_weight(fs, kPatch, kPatch, true) / (kPatch * kPatch) + kFloatSlack;
-  for (DitherDomain domain : {DitherDomain::Encoded, DitherDomain::Linear})
+  for (Domain domain : {Domain::Encoded, Domain::Linear})
     for (std::uint8_t code : {8, 50, 100, 128, 200, 250}) {
-      SCOPED_TRACE((domain == DitherDomain::Linear ? "linear, code " : "encoded, code ") +
+      SCOPED_TRACE((domain == Domain::Linear ? "linear, code " : "encoded, code ") +
                    std::to_string(code));
       const Image image = flat_grey8(kPatch, kPatch, code);
       Result<Image> out = dither(image.view(), DitherTarget::to_palette(mono),
@@ -286,7 +286,7 @@ TEST(ErrorDiffusion, ABlackAndWhitePaletteKeepsTheMeanToo) {
 // highlights, the design's added contrast — by at most ¼·½ = 0.125.
 TEST(ErrorDiffusion, AtkinsonLosesAQuarterOfTheErrorTowardTheNearerLevel) {
   const DiffusionKernel& kernel = diffusion_kernel(DiffusionKernelId::Atkinson);
-  for (DitherDomain domain : {DitherDomain::Encoded, DitherDomain::Linear})
+  for (Domain domain : {Domain::Encoded, Domain::Linear})
     for (std::uint8_t code : kCodes) {
       const double v = in_domain(code / 255.0, domain);
       SCOPED_TRACE(std::to_string(code) + " → " + std::to_string(v));
@@ -317,7 +317,7 @@ TEST(ErrorDiffusion, AmountBelowOneBiasesTowardTheNearerLevelWithinTheStatedBoun
       const Image image = flat_grey8(kPatch, kPatch, code);
       Result<Image> out =
           dither(image.view(), DitherTarget::grey(2),
-                 diffusion(DitherMethod::FloydSteinberg, DitherDomain::Encoded, false, amount));
+                 diffusion(DitherMethod::FloydSteinberg, Domain::Encoded, false, amount));
       ASSERT_TRUE(out);
       const double mean = white_fraction(*out);
       EXPECT_LE(std::fabs(mean - v), (1 - amount) * 0.5 + amount * edge + kFloatSlack);
@@ -336,7 +336,7 @@ TEST(ErrorDiffusion, AmountBelowOneBiasesTowardTheNearerLevelWithinTheStatedBoun
 // method's result, in either domain.
 TEST(ErrorDiffusion, AmountZeroIsTheThreshold) {
   const Image image = test::photo_like_image(97, 61, 5);
-  for (DitherDomain domain : {DitherDomain::Encoded, DitherDomain::Linear}) {
+  for (Domain domain : {Domain::Encoded, Domain::Linear}) {
     DitherOptions threshold;
     threshold.method = DitherMethod::Threshold;
     threshold.domain = domain;
@@ -377,7 +377,7 @@ TEST(ErrorDiffusion, SerpentineRowsUseTheMirroredKernel) {
   for (std::size_t y = 0; y < 40; ++y)
     std::memcpy(padded.view().row(y + 1), grey.view().row(y), 83);
   for (std::size_t k = 0; k < diffusion_kernels().size(); ++k)
-    for (DitherDomain domain : {DitherDomain::Encoded, DitherDomain::Linear}) {
+    for (Domain domain : {Domain::Encoded, Domain::Linear}) {
       SCOPED_TRACE(std::string(diffusion_kernels()[k].name));
       const DitherOptions o = diffusion(method_of(k), domain, true);
       const Image a = *dither(mirrored(grey).view(), DitherTarget::grey(16), o);
@@ -392,10 +392,9 @@ TEST(ErrorDiffusion, SerpentineAndRasterBothKeepTheMeanButDiffer) {
   const DiffusionKernel& kernel = diffusion_kernel(DiffusionKernelId::FloydSteinberg);
   const Image image = flat_grey8(kPatch, kPatch, 90);
   const Image raster = *dither(image.view(), DitherTarget::grey(2),
-                               diffusion(DitherMethod::FloydSteinberg, DitherDomain::Linear));
-  const Image serpentine =
-      *dither(image.view(), DitherTarget::grey(2),
-              diffusion(DitherMethod::FloydSteinberg, DitherDomain::Linear, true));
+                               diffusion(DitherMethod::FloydSteinberg, Domain::Linear));
+  const Image serpentine = *dither(image.view(), DitherTarget::grey(2),
+                                   diffusion(DitherMethod::FloydSteinberg, Domain::Linear, true));
   const double v = sRGB_decode(90 / 255.0);
   for (bool s : {false, true})
     EXPECT_NEAR(white_fraction(s ? serpentine : raster), v,
@@ -415,9 +414,9 @@ TEST(ErrorDiffusion, TheDomainsDifferInTheExpectedDirection) {
   const double bound =
       0.5 * lost_weight(kernel, kPatch, kPatch, false) / (kPatch * kPatch) + kFloatSlack;
   const Image encoded = *dither(image.view(), DitherTarget::grey(2),
-                                diffusion(DitherMethod::FloydSteinberg, DitherDomain::Encoded));
+                                diffusion(DitherMethod::FloydSteinberg, Domain::Encoded));
   const Image linear = *dither(image.view(), DitherTarget::grey(2),
-                               diffusion(DitherMethod::FloydSteinberg, DitherDomain::Linear));
+                               diffusion(DitherMethod::FloydSteinberg, Domain::Linear));
   EXPECT_NEAR(white_fraction(encoded), 0.5, bound);
   EXPECT_NEAR(white_fraction(linear), sRGB_decode(0.5), bound);
   EXPECT_NEAR(sRGB_decode(0.5), 0.214, 5e-4);  // the figure in dither.hpp
@@ -433,8 +432,8 @@ TEST(ErrorDiffusion, TheDomainsDifferInTheExpectedDirection) {
 TEST(ErrorDiffusion, AFlatValueBetweenLevelsKeepsItsLinearMean) {
   const Image image = flat_grey32f(kPatch, kPatch, 0.3f);
   const DiffusionKernel& kernel = diffusion_kernel(DiffusionKernelId::Stucki);
-  const Image out = *dither(image.view(), DitherTarget::grey(5),
-                            diffusion(DitherMethod::Stucki, DitherDomain::Linear));
+  const Image out =
+      *dither(image.view(), DitherTarget::grey(5), diffusion(DitherMethod::Stucki, Domain::Linear));
   ASSERT_EQ(out.format(), formats::GREY8);
   double light = 0;
   for (std::size_t y = 0; y < kPatch; ++y)
@@ -451,7 +450,7 @@ TEST(ErrorDiffusion, AFlatValueBetweenLevelsKeepsItsLinearMean) {
 TEST(ErrorDiffusion, IsDeterministic) {
   const Image image = test::photo_like_image(120, 80, 9);
   for (std::size_t k = 0; k < diffusion_kernels().size(); ++k) {
-    const DitherOptions o = diffusion(method_of(k), DitherDomain::Linear, true, 0.8);
+    const DitherOptions o = diffusion(method_of(k), Domain::Linear, true, 0.8);
     const Image a = *dither(image.view(), DitherTarget::per_channel(3), o);
     const Image b = *dither(image.view(), DitherTarget::per_channel(3), o);
     EXPECT_TRUE(std::equal(a.bytes().begin(), a.bytes().end(), b.bytes().begin()));

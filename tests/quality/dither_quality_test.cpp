@@ -119,7 +119,7 @@ Scores score(const Image& original, const Palette& palette) {
 
   // Each domain with its default choice of entry (GammaRGB in linear
   // light, EncodedRGB in code values).
-  const auto ours_in = [&](DitherDomain domain) {
+  const auto ours_in = [&](Domain domain) {
     DitherOptions o;
     o.method = DitherMethod::FloydSteinberg;
     o.domain = domain;
@@ -128,7 +128,7 @@ Scores score(const Image& original, const Palette& palette) {
     EXPECT_TRUE(d) << d.error().message;
     return d ? as_rgb888(*d) : Image{};
   };
-  const Image linear = ours_in(DitherDomain::Linear), encoded = ours_in(DitherDomain::Encoded);
+  const Image linear = ours_in(Domain::Linear), encoded = ours_in(Domain::Encoded);
   for (const Image* ours : {&linear, &encoded})
     for (std::uint32_t c : colours_of(*ours)) EXPECT_TRUE(entries.count(c)) << std::hex << c;
 

@@ -68,14 +68,14 @@ float EncodeTable::operator()(float linear) const noexcept {
   return nodes_[i] + (nodes_[i + 1] - nodes_[i]) * t;
 }
 
-float to_domain(float encoded, const TransferFunction& tf, DitherDomain domain) noexcept {
+float to_domain(float encoded, const TransferFunction& tf, Domain domain) noexcept {
   const float v = clamp01(encoded);
-  if (domain == DitherDomain::Encoded) return v;
+  if (domain == Domain::Encoded) return v;
   return static_cast<float>(tf.decode(static_cast<double>(v)));
 }
 
-Result<RowSource> RowSource::make(ConstImageView image, int channels, DitherDomain domain,
-                                  LumaWeights luma, LumaDomain luma_domain) {
+Result<RowSource> RowSource::make(ConstImageView image, int channels, Domain domain,
+                                  LumaWeights luma, Domain luma_domain) {
   const PixelFormat& f = image.format();
   if (image.width() == 0 || image.height() == 0) return Error{"dithering needs a non-empty image"};
   if (f.is_indexed() && (image.palette() == nullptr || image.palette()->empty()))
@@ -90,8 +90,8 @@ Result<RowSource> RowSource::make(ConstImageView image, int channels, DitherDoma
   for (int i = 0; i < 3; ++i) s.weights_[static_cast<std::size_t>(i)] = static_cast<float>(w[i]);
   s.has_alpha_ = f.has_alpha() || (f.is_indexed() && image.palette()->has_alpha());
   s.grey_source_ = f.is_grey();
-  if (channels == 1 && !s.grey_source_ && domain == DitherDomain::Encoded &&
-      luma_domain == LumaDomain::Linear)
+  if (channels == 1 && !s.grey_source_ && domain == Domain::Encoded &&
+      luma_domain == Domain::Linear)
     s.encode_ = EncodeTable(s.tf_);
 
   if (is_fast_source(f)) {
@@ -105,7 +105,7 @@ Result<RowSource> RowSource::make(ConstImageView image, int channels, DitherDoma
     for (int c = 0; c < 256; ++c) {
       const float v = static_cast<float>(c) / 255.0f;  // code_to_float(c, 8), as convert() reads it
       s.domain8_[static_cast<std::size_t>(c)] = to_domain(v, s.tf_, domain);
-      s.linear8_[static_cast<std::size_t>(c)] = to_domain(v, s.tf_, DitherDomain::Linear);
+      s.linear8_[static_cast<std::size_t>(c)] = to_domain(v, s.tf_, Domain::Linear);
     }
   } else {
     Result<Image> row = Image::make(image.width(), 1, formats::RGBA32F);
@@ -123,16 +123,15 @@ Result<RowSource> RowSource::make(ConstImageView image, int channels, DitherDoma
 // decoded values from its table, which are the same floats.
 float RowSource::grey_from_linear(float r, float g, float b) const noexcept {
   const float Y = clamp01(weights_[0] * r + weights_[1] * g + weights_[2] * b);
-  return domain_ == DitherDomain::Linear ? Y : clamp01(encode_(Y));
+  return domain_ == Domain::Linear ? Y : clamp01(encode_(Y));
 }
 
 float RowSource::grey_of(float r, float g, float b) const noexcept {
-  if (luma_domain_ == LumaDomain::Encoded)
+  if (luma_domain_ == Domain::Encoded)
     return to_domain(weights_[0] * clamp01(r) + weights_[1] * clamp01(g) + weights_[2] * clamp01(b),
                      tf_, domain_);
-  return grey_from_linear(to_domain(r, tf_, DitherDomain::Linear),
-                          to_domain(g, tf_, DitherDomain::Linear),
-                          to_domain(b, tf_, DitherDomain::Linear));
+  return grey_from_linear(to_domain(r, tf_, Domain::Linear), to_domain(g, tf_, Domain::Linear),
+                          to_domain(b, tf_, Domain::Linear));
 }
 
 Result<bool> RowSource::read_general(std::size_t y) {
@@ -165,7 +164,7 @@ Result<bool> RowSource::read(std::size_t y, float* wanted, float* alpha) {
       }
     } else if (grey_source_) {
       for (std::size_t x = 0; x < w; ++x, p += bpp) wanted[x] = domain8_[code(p + o0)];
-    } else if (luma_domain_ == LumaDomain::Linear) {
+    } else if (luma_domain_ == Domain::Linear) {
       for (std::size_t x = 0; x < w; ++x, p += bpp)
         wanted[x] = grey_from_linear(linear8_[code(p + o0)], linear8_[code(p + o1)],
                                      linear8_[code(p + o2)]);

@@ -22,7 +22,7 @@ namespace colourconv::fb::detail {
 // (NaN → 0), then in the linear domain decoded by `tf`, rounded to float.
 // Sources and levels go through this one function, so a source value that
 // equals a level gives that level's value exactly.
-float to_domain(float encoded, const TransferFunction& tf, DitherDomain domain) noexcept;
+float to_domain(float encoded, const TransferFunction& tf, Domain domain) noexcept;
 
 // A transfer function's encode over 0–1 from a table: 128 nodes an octave
 // from 2⁻²⁴ to 1, indexed by the float's exponent and top mantissa bits and
@@ -47,8 +47,8 @@ class RowSource {
   // `channels` 1 (the image's grey: a grey source's own channel, a colour
   // source's luma by `luma` / `luma_domain`) or 3 (R, G, B; a grey source
   // repeated).
-  static Result<RowSource> make(ConstImageView image, int channels, DitherDomain domain,
-                                LumaWeights luma, LumaDomain luma_domain);
+  static Result<RowSource> make(ConstImageView image, int channels, Domain domain, LumaWeights luma,
+                                Domain luma_domain);
 
   int channels() const noexcept { return channels_; }
   bool has_alpha() const noexcept { return has_alpha_; }
@@ -71,8 +71,8 @@ class RowSource {
 
   ConstImageView image_;
   int channels_ = 3;
-  DitherDomain domain_ = DitherDomain::Linear;
-  LumaDomain luma_domain_ = LumaDomain::Linear;
+  Domain domain_ = Domain::Linear;
+  Domain luma_domain_ = Domain::Linear;
   TransferFunction tf_;
   std::array<float, 3> weights_{};
   bool has_alpha_ = false;

@@ -233,13 +233,11 @@ void composite_row(CompositeOperator op, std::span<const std::uint8_t> fg,
 
 // --- images ------------------------------------------------------------------------
 
-enum class CompositeDomain : std::uint8_t { Encoded, Linear };
-
 struct CompositeOptions {
   CompositeOperator op = CompositeOperator::SrcOver;
   std::ptrdiff_t x = 0, y = 0;  // where the foreground's top-left pixel lands on bg
   double opacity = 1;           // multiplier of the foreground, 0–1
-  CompositeDomain domain = CompositeDomain::Encoded;
+  Domain domain = Domain::Encoded;
   ConvertOptions convert;  // for a foreground in another space (adaptation); its
                            // threads: the workers rows run on (0 every core),
                            // the same bytes for every count
@@ -263,7 +261,5 @@ Result<CompositeReport> composite(ConstImageView fg, ImageView bg,
 // (or NaN).
 Result<CompositeReport> composite(const RgbaF& colour, ImageView bg,
                                   const CompositeOptions& options = {});
-
-std::string_view composite_domain_name(CompositeDomain domain) noexcept;
 
 }  // namespace colourconv::fb

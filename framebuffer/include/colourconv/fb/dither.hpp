@@ -190,10 +190,6 @@ Result<DitherMethod> dither_method_by_name(std::string_view name);
 // The kernel of an error-diffusion method; nothing for an ordered one.
 std::optional<DiffusionKernelId> diffusion_kernel_of(DitherMethod method) noexcept;
 
-enum class DitherDomain : std::uint8_t { Linear, Encoded };
-// "linear" or "encoded".
-Result<DitherDomain> dither_domain_by_name(std::string_view name);
-
 // How a pixel's palette entry is chosen (the colour that is looked up being
 // the dithered value rounded to 8-bit codes, see above):
 //   GammaRGB    least Euclidean distance between R, G, B as linear light to
@@ -250,7 +246,7 @@ struct DitherTarget {
 
 struct DitherOptions {
   DitherMethod method = DitherMethod::FloydSteinberg;
-  std::optional<DitherDomain> domain;  // unset: Linear for diffusion, Encoded for ordered
+  std::optional<Domain> domain;  // unset: Linear for diffusion, Encoded for ordered
 
   // Error diffusion.
   bool serpentine = false;
@@ -270,7 +266,7 @@ struct DitherOptions {
 
   // Colour → grey for grey targets, as convert() (ConvertOptions) does it.
   LumaWeights luma = LumaWeights::Space;
-  LumaDomain luma_domain = LumaDomain::Linear;
+  Domain luma_domain = Domain::Linear;
 
   // Ordered dithering: workers for strips of rows (pipeline.hpp's
   // RunOptions::threads; 0 every core); the bytes are the same for every
@@ -279,7 +275,7 @@ struct DitherOptions {
 };
 
 // The domain a method works in under these options.
-DitherDomain dither_domain(const DitherOptions& options) noexcept;
+Domain dither_domain(const DitherOptions& options) noexcept;
 // How a palette target's entries are chosen under these options: the
 // target's match, or the default: EncodedRGB in code values; in linear light
 // GammaRGB for error diffusion and LinearRGB for ordered dithering.

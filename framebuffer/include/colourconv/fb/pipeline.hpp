@@ -12,7 +12,7 @@
 //   integer codes where every op is exact in integers:
 //     unpremultiply   colour / α (pre-multiplied sources whose colour changes)
 //     transform       the colour library's compiled Transform between spaces
-//     luma            colour → grey by LumaWeights in LumaDomain
+//     luma            colour → grey by LumaWeights in Domain
 //     premultiply     colour · α (pre-multiplied destinations)
 //     nearest         the palette entry of a colour (NearestColour), packed
 //                     as indices
@@ -47,6 +47,7 @@
 #include <vector>
 
 #include "colourconv/adaptation/chromatic_adaptation.hpp"
+#include "colourconv/fb/domain.hpp"
 #include "colourconv/fb/image.hpp"
 #include "colourconv/fb/nearest_colour.hpp"
 #include "colourconv/result.hpp"
@@ -58,10 +59,10 @@ namespace colourconv::fb {
 // Rec.709 weights that video formats and many tools use (ITU-T H.273
 // Table 4, MatrixCoefficients 5/6 and 1).
 enum class LumaWeights : std::uint8_t { Space, Rec601, Rec709 };
-// Linear: Y of the decoded (linear-light) values, re-encoded with the grey
-// image's transfer function — the grey shows the colour's luminance.
-// Encoded: the weights applied to the encoded values, as video luma Y' is.
-enum class LumaDomain : std::uint8_t { Linear, Encoded };
+// In the Linear domain (domain.hpp) luma is Y of the decoded values,
+// re-encoded with the grey image's transfer function — the grey shows the
+// colour's luminance; in the Encoded domain the weights apply to the encoded
+// values, as video luma Y' is.
 
 enum class SimdLevel : std::uint8_t { Scalar, AVX2, AVX512, Best };
 
@@ -85,7 +86,7 @@ using ProgressCallback = std::function<void(double fraction)>;
 // What a plan does between its two ends.
 struct PipelineOptions {
   LumaWeights luma = LumaWeights::Space;
-  LumaDomain luma_domain = LumaDomain::Linear;
+  Domain luma_domain = Domain::Linear;
   AdaptationMethod adaptation = AdaptationMethod::bradford;
   MatchSpace match = MatchSpace::OKLab;  // for an indexed destination
   bool fast_paths = true;                // false: always the general plan
