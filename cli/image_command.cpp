@@ -199,6 +199,16 @@ DitherOptions dither_options(const Options& o, const ConvertOptions& convert_opt
   return d;
 }
 
+// An opaque result of at most 256 colours, n levels in each channel, goes
+// into a PNG as the indexed image it is (at the smallest depth that holds
+// the n³ colours), unless --format says otherwise.
+bool levels_go_indexed(const Options& o, const DitherTarget& target, const PixelFormat& dithered) {
+  return target.kind == DitherTarget::Kind::Levels && !dithered.has_alpha() && dithered.is_rgb() &&
+         o.format.empty() && !is_raw_name(o.out) &&
+         target.levels * target.levels * target.levels <= 256 && file_type_by_extension(o.out) &&
+         *file_type_by_extension(o.out) == FileType::PNG;
+}
+
 // The colours of n levels in each of R, G and B (dither.hpp's codes
 // round(k·255/(n − 1))), as a palette of n³ entries, for n³ ≤ 256.
 Palette level_palette(int n) {
@@ -455,6 +465,54 @@ int run(const Options& o) {
     if (o.describe || o.output.json) report.write(stdout, o.output);
     return 0;
   }
+  // Dithering streams too, when nothing needs the whole image: no quality
+  // figure (--json, --describe), no float copy in another space (--to), no
+  // palette to make, no cycling; screens with separations stay whole.
+  const bool palette_is_count =
+      !o.palette.empty() && o.palette.find_first_not_of("0123456789") == std::string::npos;
+  if (!o.dither.empty() && !o.separations && !o.describe && !o.output.json && o.to.empty() &&
+      !palette_is_count && o.cycles.empty() && o.frames == 0 && o.save_palette.empty()) {
+    const bool format_is_input = raw_in && o.in_format.empty();
+    refuse_options_that_do_not_apply(o, take(dither_method_by_name(o.dither), "--dither"),
+                                     !o.format.empty() && !format_is_input);
+    if (!o.angles.empty()) throw InputError("--angles goes with --separations");
+    const ImageDescription& in = reader->description();
+    const DitherOptions d = dither_options(o, convert_options);
+    std::optional<Palette> palette;
+    if (!o.palette.empty()) palette = palette_by_name_or_file(o.palette);
+    const DitherTarget target =
+        !palette ? dither_target(o, format_is_input)
+        : o.match.empty()
+            ? DitherTarget::to_palette(*palette)
+            : DitherTarget::to_palette(*palette, take(palette_match_by_name(o.match), "--match"));
+    const bool in_alpha = in.format.has_alpha() || (in.palette && in.palette->has_alpha());
+    const PixelFormat dithered = take(dither_output_format(in.format, in_alpha, target));
+    if (!palette && levels_go_indexed(o, target, dithered)) palette = level_palette(target.levels);
+    const PixelFormat format = output_format(o, dithered, palette.has_value(), format_is_input);
+    const ImageDescription out{format, in.space,
+                               palette ? std::make_shared<const Palette>(*palette) : nullptr};
+    const bool raw_out = is_raw_name(o.out);
+    const ImageLayout out_layout = take(
+        make_layout(reader->width(), reader->height(), format, raw_out ? o.stride : 0,
+                    raw_out ? take(scan_order_by_name(o.scan), "--scan") : ScanOrder::linear()),
+        o.out);
+    std::optional<ImageWriter> writer;
+    if (raw_out) {
+      writer.emplace(take(ImageWriter::create_raw(o.out, out_layout, in.space, out.palette)));
+    } else {
+      WriteOptions w;
+      w.convert = convert_options;
+      w.jpeg_quality = o.jpeg_quality;
+      writer.emplace(take(ImageWriter::create(o.out, reader->width(), reader->height(), out, w)));
+    }
+    {
+      Progress progress("dithering");
+      take(dither_stream(*reader, target, d, *writer, [&](double f) { progress.set(f); }));
+    }
+    print_notes();
+    return 0;
+  }
+
   Image image = take(reader->read_rest());
   print_notes();
 
@@ -524,13 +582,7 @@ int run(const Options& o) {
       Progress progress("dithering");
       Image dithered = take(dither(in_space, target, d));
       dithered.set_space(space);
-      // An opaque result of at most 256 colours, n levels in each channel,
-      // goes into a PNG as the indexed image it is (at the smallest depth
-      // that holds the n³ colours), unless --format says otherwise.
-      if (target.kind == DitherTarget::Kind::Levels && !dithered.format().has_alpha() &&
-          dithered.format().is_rgb() && o.format.empty() && !is_raw_name(o.out) &&
-          target.levels * target.levels * target.levels <= 256 && file_type_by_extension(o.out) &&
-          *file_type_by_extension(o.out) == FileType::PNG)
+      if (!palette && levels_go_indexed(o, target, dithered.format()))
         palette = level_palette(target.levels);
       if (o.describe || o.output.json) {
         // A grey result is judged against the grey of the original (its

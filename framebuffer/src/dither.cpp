@@ -1,8 +1,12 @@
 #include "colourconv/fb/dither.hpp"
 
+#include "colourconv/fb/io/image_stream.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "colourconv/fb/sample_rules.hpp"
@@ -403,8 +407,22 @@ Result<PixelFormat> dither_output_format(const PixelFormat& source, bool source_
 
 // --- the front door -------------------------------------------------------------------------
 
-Result<Image> dither(ConstImageView image, const DitherTarget& target,
-                     const DitherOptions& options) {
+namespace {
+
+// Everything dither() decides before the first row: validated options, the
+// output's shape, the levels or palette, the engine.
+struct PreparedDither {
+  Shape shape;
+  Domain domain = Domain::Linear;
+  std::optional<DiffusionKernelId> kernel;
+  std::optional<detail::ThresholdRows> thresholds;
+  detail::EnginePlan plan;
+  bool has_alpha = false;
+};
+
+// `image` gives the format, space and palette (its rows are not read).
+Result<PreparedDither> prepare_dither(const ConstImageView& image, const DitherTarget& target,
+                                      const DitherOptions& options) {
   if (static_cast<std::size_t>(options.method) >= std::size(kMethods))
     return Error{"unknown dither method (" + std::to_string(static_cast<int>(options.method)) +
                  ")"};
@@ -422,72 +440,170 @@ Result<Image> dither(ConstImageView image, const DitherTarget& target,
   if (image.format().is_indexed() && (image.palette() == nullptr || image.palette()->empty()))
     return Error{"the " + std::string(image.format().name) + " image to dither has no palette"};
 
-  const bool has_alpha = source_has_alpha(image);
-  Result<Shape> shape = shape_of(image.format(), has_alpha, target);
+  PreparedDither p;
+  p.has_alpha = source_has_alpha(image);
+  Result<Shape> shape = shape_of(image.format(), p.has_alpha, target);
   if (!shape) return shape.error();
-  const Domain domain = dither_domain(options);
-  const std::optional<DiffusionKernelId> kernel = diffusion_kernel_of(options.method);
+  p.shape = *shape;
+  p.domain = dither_domain(options);
+  p.kernel = diffusion_kernel_of(options.method);
 
   // Validate the ordered method's parameters before any work.
-  std::optional<detail::ThresholdRows> thresholds;
-  if (!kernel) {
+  if (!p.kernel) {
     Result<detail::ThresholdRows> t = thresholds_for(options);
     if (!t) return t.error();
-    thresholds.emplace(std::move(*t));
+    p.thresholds.emplace(std::move(*t));
   }
-
-  Result<detail::RowSource> source =
-      detail::RowSource::make(image, shape->channels, domain, options.luma, options.luma_domain);
-  if (!source) return source.error();
 
   const RgbSpace& space = image.space();
   const TransferFunction& tf = space.transfer;
-  detail::EnginePlan plan;
-  plan.channels = shape->channels;
+  detail::EnginePlan& plan = p.plan;
+  plan.channels = p.shape.channels;
   switch (target.kind) {
     case DitherTarget::Kind::Grey:
     case DitherTarget::Kind::Levels:
       // 8-bit codes, or GREY1's 0 and 1 for two grey levels.
       for (int c = 0; c < plan.channels; ++c)
         plan.levels[static_cast<std::size_t>(c)] = from_codes8(
-            even_codes(target.levels), tf, domain, shape->format == formats::GREY1 ? 1 : 8);
+            even_codes(target.levels), tf, p.domain, p.shape.format == formats::GREY1 ? 1 : 8);
       break;
     case DitherTarget::Kind::CodeLevels:
       for (std::size_t c = 0; c < 3; ++c)
-        plan.levels[c] = from_codes8({target.codes[c].begin(), target.codes[c].end()}, tf, domain);
+        plan.levels[c] =
+            from_codes8({target.codes[c].begin(), target.codes[c].end()}, tf, p.domain);
       break;
     case DitherTarget::Kind::Format: {
       const PixelFormat& f = target.format;
       const Channel ch[3] = {f.is_grey() ? Channel::Grey : Channel::R, Channel::G, Channel::B};
       for (int c = 0; c < plan.channels; ++c)
-        plan.levels[static_cast<std::size_t>(c)] = format_levels(f.field(ch[c])->bits, tf, domain);
+        plan.levels[static_cast<std::size_t>(c)] =
+            format_levels(f.field(ch[c])->bits, tf, p.domain);
       break;
     }
     case DitherTarget::Kind::Palette:
       plan.palette.emplace(
-          palette_levels(target.palette, space, dither_palette_match(target, options), domain));
+          palette_levels(target.palette, space, dither_palette_match(target, options), p.domain));
       break;
   }
+  return p;
+}
 
-  Result<Image> out = Image::make(image.width(), image.height(), shape->format);
-  if (!out) return out.error();
-  out->set_space(space);
-  if (plan.palette) out->set_palette(target.palette);
-  detail::RowSink sink(out->view(), {&plan.levels[0], &plan.levels[1], &plan.levels[2]},
-                       plan.channels, has_alpha);
-
-  Result<bool> ran = true;
-  if (kernel) {
-    ran = detail::run_error_diffusion(*source, sink, plan, *kernel, options.serpentine,
-                                      static_cast<float>(options.amount));
-  } else {
-    const float spread = plan.palette ? static_cast<float>(options.palette_spread.value_or(
-                                            default_spread(plan.palette->entries)))
+Result<bool> run_engine(const PreparedDither& p, detail::RowSource& source, detail::RowSink& sink,
+                        const DitherOptions& options) {
+  if (p.kernel)
+    return detail::run_error_diffusion(source, sink, p.plan, *p.kernel, options.serpentine,
+                                       static_cast<float>(options.amount));
+  const float spread = p.plan.palette ? static_cast<float>(options.palette_spread.value_or(
+                                            default_spread(p.plan.palette->entries)))
                                       : 0.0f;
-    ran = detail::run_ordered(*source, sink, plan, *thresholds, spread, options.threads);
-  }
-  if (!ran) return ran.error();
+  return detail::run_ordered(source, sink, p.plan, *p.thresholds, spread, options.threads);
+}
+
+}  // namespace
+
+Result<Image> dither(ConstImageView image, const DitherTarget& target,
+                     const DitherOptions& options) {
+  Result<PreparedDither> p = prepare_dither(image, target, options);
+  if (!p) return p.error();
+  Result<detail::RowSource> source = detail::RowSource::make(image, p->shape.channels, p->domain,
+                                                             options.luma, options.luma_domain);
+  if (!source) return source.error();
+  Result<Image> out = Image::make(image.width(), image.height(), p->shape.format);
+  if (!out) return out.error();
+  out->set_space(image.space());
+  if (p->plan.palette) out->set_palette(target.palette);
+  detail::RowSink sink(out->view(), {&p->plan.levels[0], &p->plan.levels[1], &p->plan.levels[2]},
+                       p->plan.channels, p->has_alpha);
+  if (Result<bool> ran = run_engine(*p, *source, sink, options); !ran) return ran.error();
   return out;
+}
+
+Result<WriteReport> dither_stream(ImageReader& in, const DitherTarget& target,
+                                  const DitherOptions& options, ImageWriter& out,
+                                  const ProgressCallback& progress) {
+  const std::size_t w = in.width(), h = in.height();
+  if (out.width() != w || out.height() != h)
+    return Error{"dither_stream needs a writer of the reader's size"};
+  // A strip of the source is read when the engine first asks for one of its rows.
+  const ImageDescription& from = in.description();
+  const std::size_t strip = std::min<std::size_t>(h, std::max<std::size_t>(16, (1u << 18) / w));
+  Result<Image> in_strip = Image::make(w, strip, from.format);
+  if (!in_strip) return in_strip.error();
+  in_strip->set_space(from.space);
+  if (from.palette) in_strip->set_palette(*from.palette);
+  const ConstImageView in_view = std::as_const(*in_strip).view();
+  Result<PreparedDither> p = prepare_dither(in_view, target, options);
+  if (!p) return p.error();
+
+  // The dithered rows, gathered by strips and converted to what the file stores.
+  const ImageDescription dithered{
+      p->shape.format, from.space,
+      p->plan.palette ? std::make_shared<const Palette>(target.palette) : nullptr};
+  Result<Pipeline> plan = Pipeline::make(dithered, out.stored(), {});
+  if (!plan) return plan.error();
+  Result<Image> row = Image::make(w, 1, dithered.format),
+                done_strip = Image::make(w, strip, dithered.format),
+                stored_strip = Image::make(w, strip, out.stored().format);
+  if (!row) return row.error();
+  if (!done_strip) return done_strip.error();
+  if (!stored_strip) return stored_strip.error();
+  for (Image* i : {&*row, &*done_strip}) {
+    i->set_space(dithered.space);
+    if (dithered.palette) i->set_palette(*dithered.palette);
+  }
+  stored_strip->set_space(out.stored().space);
+  if (out.stored().palette) stored_strip->set_palette(*out.stored().palette);
+
+  std::optional<Error> failure;
+  std::size_t strip_begin = 0, read_end = 0, gathered_from = 0, gathered = 0;
+  const auto flush = [&]() -> Result<bool> {
+    if (gathered == 0) return true;
+    Result<ConstImageView> a = std::as_const(*done_strip).view().crop(0, 0, w, gathered);
+    Result<ImageView> b = stored_strip->view().crop(0, 0, w, gathered);
+    if (!a) return a.error();
+    if (!b) return b.error();
+    if (Result<RunReport> ok = plan->run(*a, *b, {1, nullptr, gathered_from}); !ok)
+      return ok.error();
+    if (Result<bool> ok = out.write_rows(*b); !ok) return ok.error();
+    gathered_from += gathered, gathered = 0;
+    if (progress && gathered_from < h)
+      progress(static_cast<double>(gathered_from) / static_cast<double>(h));
+    return true;
+  };
+
+  Result<detail::RowSource> source = detail::RowSource::make(in_view, p->shape.channels, p->domain,
+                                                             options.luma, options.luma_domain);
+  if (!source) return source.error();
+  source->stream_rows(h, [&](std::size_t y) -> Result<const std::byte*> {
+    if (failure) return *failure;
+    if (y >= read_end) {
+      const std::size_t n = std::min(strip, h - read_end);
+      Result<ImageView> rows = in_strip->view().crop(0, 0, w, n);
+      if (!rows) return rows.error();
+      if (Result<bool> ok = in.read_rows(*rows); !ok) return ok.error();
+      strip_begin = read_end, read_end += n;
+    }
+    return in_view.row(y - strip_begin);
+  });
+  detail::RowSink sink(row->view(), {&p->plan.levels[0], &p->plan.levels[1], &p->plan.levels[2]},
+                       p->plan.channels, p->has_alpha);
+  const std::size_t row_bytes = row->layout().row_bytes();
+  sink.stream_rows([&](std::size_t, const std::byte* bytes) {
+    if (failure) return;
+    std::memcpy(done_strip->view().row(gathered++), bytes, row_bytes);
+    if (gathered == strip)
+      if (Result<bool> ok = flush(); !ok) failure = ok.error();
+  });
+  DitherOptions serial = options;
+  serial.threads = 1;  // rows are asked for, and handed on, in order
+  if (Result<bool> ran = run_engine(*p, *source, sink, serial); !ran) return ran.error();
+  if (failure) return *failure;
+  if (Result<bool> ok = flush(); !ok) return ok.error();
+  Result<WriteReport> report = out.finish();
+  if (!report) return report.error();
+  if (progress) progress(1.0);
+  report->converted = !(dithered.format == out.stored().format);
+  return report;
 }
 
 // --- CMYK separations -------------------------------------------------------------------

@@ -82,6 +82,7 @@ Result<RowSource> RowSource::make(ConstImageView image, int channels, Domain dom
     return Error{"the " + std::string(f.name) + " image to dither has no palette"};
   RowSource s;
   s.image_ = image;
+  s.height_ = image.height();
   s.channels_ = channels;
   s.domain_ = domain;
   s.luma_domain_ = luma_domain;
@@ -134,16 +135,15 @@ float RowSource::grey_of(float r, float g, float b) const noexcept {
                           to_domain(b, tf_, Domain::Linear));
 }
 
-Result<bool> RowSource::read_general(std::size_t y) {
+Result<bool> RowSource::read_general(const std::byte* row) {
   const PixelFormat& f = image_.format();
   ImageLayout layout;
   layout.width = image_.width();
   layout.height = 1;
   layout.format = f;
   layout.stride = fb::row_bytes(f, image_.width());
-  Result<ConstImageView> one =
-      ConstImageView::make(std::span<const std::byte>(image_.row(y), layout.stride), layout,
-                           image_.space(), image_.palette());
+  Result<ConstImageView> one = ConstImageView::make(std::span<const std::byte>(row, layout.stride),
+                                                    layout, image_.space(), image_.palette());
   if (!one) return one.error();
   Result<ConvertReport> r = convert(*one, row_->view());
   if (!r) return r.error();
@@ -152,8 +152,10 @@ Result<bool> RowSource::read_general(std::size_t y) {
 
 Result<bool> RowSource::read(std::size_t y, float* wanted, float* alpha) {
   const std::size_t w = image_.width();
+  const Result<const std::byte*> row = row_at(y);
+  if (!row) return row.error();
   if (fast_) {
-    const std::byte* p = image_.row(y);
+    const std::byte* p = *row;
     const std::size_t o0 = offset_[0], o1 = offset_[1], o2 = offset_[2], bpp = bytes_per_pixel_;
     const auto code = [](const std::byte* q) { return static_cast<std::size_t>(*q); };
     if (channels_ == 3) {
@@ -175,12 +177,12 @@ Result<bool> RowSource::read(std::size_t y, float* wanted, float* alpha) {
                             static_cast<float>(code(p + o2)) / 255.0f);
     }
     if (has_alpha_ && alpha) {
-      const std::byte* q = image_.row(y) + *alpha_offset_;
+      const std::byte* q = *row + *alpha_offset_;
       for (std::size_t x = 0; x < w; ++x, q += bpp) alpha[x] = static_cast<float>(code(q)) / 255.0f;
     }
     return true;
   }
-  Result<bool> ok = read_general(y);
+  Result<bool> ok = read_general(*row);
   if (!ok) return ok;
   const float* v = reinterpret_cast<const float*>(std::as_const(*row_).view().row(0));
   for (std::size_t x = 0; x < w; ++x, v += 4) {
@@ -197,14 +199,16 @@ Result<bool> RowSource::read(std::size_t y, float* wanted, float* alpha) {
 
 Result<bool> RowSource::read_encoded_rgb(std::size_t y, float* rgb) {
   const std::size_t w = image_.width();
+  const Result<const std::byte*> row = row_at(y);
+  if (!row) return row.error();
   if (fast_) {
-    const std::byte* p = image_.row(y);
+    const std::byte* p = *row;
     for (std::size_t x = 0; x < w; ++x, p += bytes_per_pixel_)
       for (std::size_t c = 0; c < 3; ++c)
         rgb[3 * x + c] = static_cast<float>(static_cast<unsigned>(p[offset_[c]])) / 255.0f;
     return true;
   }
-  Result<bool> ok = read_general(y);
+  Result<bool> ok = read_general(*row);
   if (!ok) return ok;
   const float* v = reinterpret_cast<const float*>(std::as_const(*row_).view().row(0));
   for (std::size_t x = 0; x < w; ++x, v += 4)
@@ -236,9 +240,15 @@ RowSink::RowSink(ImageView out, std::array<const LevelSet*, 3> levels, int chann
   }
 }
 
-void RowSink::write_levels(std::size_t y, const std::uint16_t* k, const float* alpha) noexcept {
+void RowSink::write_levels(std::size_t y, const std::uint16_t* k, const float* alpha) {
+  std::byte* row = out_.row(consumer_ ? 0 : y);
+  put_levels(row, k, alpha);
+  if (consumer_) consumer_(y, row);
+}
+
+void RowSink::put_levels(std::byte* row, const std::uint16_t* k,
+                         const float* alpha) const noexcept {
   const PixelFormat& f = out_.format();
-  std::byte* row = out_.row(y);
   const std::size_t w = out_.width(), C = static_cast<std::size_t>(channels_);
   const bool have_alpha = source_alpha_ && alpha;
   // The code of field `field` for pixel x.
@@ -295,8 +305,9 @@ void RowSink::write_levels(std::size_t y, const std::uint16_t* k, const float* a
       store_le(row + x * bpp + field.byte_offset, value(field, x), field.bytes);
 }
 
-void RowSink::write_indices(std::size_t y, const std::uint8_t* index) noexcept {
-  std::memcpy(out_.row(y), index, out_.width());
+void RowSink::write_indices(std::size_t y, const std::uint8_t* index) {
+  std::memcpy(out_.row(consumer_ ? 0 : y), index, out_.width());
+  if (consumer_) consumer_(y, out_.row(0));
 }
 
 }  // namespace colourconv::fb::detail

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -53,7 +54,17 @@ class RowSource {
   int channels() const noexcept { return channels_; }
   bool has_alpha() const noexcept { return has_alpha_; }
   std::size_t width() const noexcept { return image_.width(); }
-  std::size_t height() const noexcept { return image_.height(); }
+  std::size_t height() const noexcept { return height_; }
+
+  // Rows given on demand instead of from the image: row y's bytes, asked
+  // for in increasing y, for an image of `height` rows streamed from a file
+  // (the image made with is then any view of the same format, width, space
+  // and palette). A failed row stops the engine with its error.
+  using RowProvider = std::function<Result<const std::byte*>(std::size_t y)>;
+  void stream_rows(std::size_t height, RowProvider provider) {
+    height_ = height;
+    provider_ = std::move(provider);
+  }
 
   // Display row y: `wanted` gets channels() values a pixel, `alpha` (when
   // has_alpha()) one straight alpha in 0–1 a pixel.
@@ -65,11 +76,17 @@ class RowSource {
 
  private:
   RowSource() = default;
-  Result<bool> read_general(std::size_t y);
+  Result<bool> read_general(const std::byte* row);
+  Result<const std::byte*> row_at(std::size_t y) const {
+    if (provider_) return provider_(y);
+    return image_.row(y);
+  }
   float grey_of(float r, float g, float b) const noexcept;  // encoded in, domain out
   float grey_from_linear(float r, float g, float b) const noexcept;
 
   ConstImageView image_;
+  std::size_t height_ = 0;
+  RowProvider provider_;
   int channels_ = 3;
   Domain domain_ = Domain::Linear;
   Domain luma_domain_ = Domain::Linear;
@@ -99,8 +116,14 @@ class RowSink {
   RowSink(ImageView out, std::array<const LevelSet*, 3> levels, int channels, bool source_alpha);
 
   // Level indices, channels per pixel; alpha as read (or null).
-  void write_levels(std::size_t y, const std::uint16_t* k, const float* alpha) noexcept;
-  void write_indices(std::size_t y, const std::uint8_t* index) noexcept;
+  void write_levels(std::size_t y, const std::uint16_t* k, const float* alpha);
+  void write_indices(std::size_t y, const std::uint8_t* index);
+
+  // Rows handed on as they are made instead of kept: each row is written
+  // into row 0 of the image made with (one row is enough), then given to
+  // `consumer` with its y.
+  using RowConsumer = std::function<void(std::size_t y, const std::byte* row)>;
+  void stream_rows(RowConsumer consumer) { consumer_ = std::move(consumer); }
 
  private:
   // Field i of the output: which level set feeds it (0–2), or alpha, or
@@ -113,7 +136,10 @@ class RowSink {
     std::vector<std::uint32_t> value;  // per level (colour fields)
   };
 
+  void put_levels(std::byte* row, const std::uint16_t* k, const float* alpha) const noexcept;
+
   ImageView out_;
+  RowConsumer consumer_;
   int channels_;
   bool source_alpha_;
   std::vector<Field> fields_;

@@ -194,6 +194,59 @@ TEST(ConvertStream, ABadIndexNamesItsRowInTheImageAndLeavesNoFile) {
   }
 }
 
+// Dithering a PNG by strips writes the file dither() of the whole image and
+// write_image() write, for diffusion (raster and serpentine) and ordered
+// methods, to grey, levels, a packed format (raw) and a palette; the image
+// is tall enough for several strips.
+TEST(DitherStream, EqualsDitheringTheWholeImage) {
+  TempDir dir;
+  const std::size_t w = 64, h = 700;
+  const Image src = pattern(RGBA8888, w, h);
+  ASSERT_TRUE(write_image(dir / "in.png", std::as_const(src).view()));
+  const Palette ega = palette_of(16);
+  struct Case {
+    DitherMethod method;
+    bool serpentine;
+    DitherTarget target;
+    bool raw;
+  };
+  const Case cases[] = {
+      {DitherMethod::FloydSteinberg, false, DitherTarget::grey(2), false},
+      {DitherMethod::FloydSteinberg, true, DitherTarget::to_palette(ega), false},
+      {DitherMethod::JarvisJudiceNinke, false, DitherTarget::per_channel(3), false},
+      {DitherMethod::Atkinson, false, DitherTarget::pixel_format(RGB565), true},
+      {DitherMethod::Bayer8, false, DitherTarget::to_palette(ega), false},
+      {DitherMethod::BlueNoise, false, DitherTarget::per_channel(2), false},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(std::string(dither_method_info(c.method).name));
+    DitherOptions o;
+    o.method = c.method;
+    o.serpentine = c.serpentine;
+    Result<ImageFile> whole = read_image(dir / "in.png");
+    ASSERT_TRUE(whole);
+    Result<Image> dithered = dither(std::as_const(whole->image).view(), c.target, o);
+    ASSERT_TRUE(dithered) << dithered.error().message;
+    const auto expected = dir / (c.raw ? "expected.raw" : "expected.png");
+    const auto got = dir / (c.raw ? "got.raw" : "got.png");
+    if (c.raw)
+      ASSERT_TRUE(write_raw(expected, std::as_const(*dithered).view()));
+    else
+      ASSERT_TRUE(write_image(expected, std::as_const(*dithered).view()));
+
+    Result<ImageReader> in = ImageReader::open(dir / "in.png");
+    ASSERT_TRUE(in);
+    const ImageDescription out = ImageDescription::of(std::as_const(*dithered).view());
+    Result<ImageWriter> writer =
+        c.raw ? ImageWriter::create_raw(got, dithered->layout(), out.space, out.palette)
+              : ImageWriter::create(got, w, h, out);
+    ASSERT_TRUE(writer);
+    Result<WriteReport> done = dither_stream(*in, c.target, o, *writer);
+    ASSERT_TRUE(done) << done.error().message;
+    EXPECT_EQ(file_bytes(got), file_bytes(expected));
+  }
+}
+
 TEST(ConvertStream, RefusesAPlanOfOtherFormats) {
   TempDir dir;
   const Image src = pattern(RGB888, 8, 8);

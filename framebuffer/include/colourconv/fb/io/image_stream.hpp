@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "colourconv/fb/dither.hpp"
 #include "colourconv/fb/io/image_file.hpp"
 #include "colourconv/fb/io/raw.hpp"
 #include "colourconv/fb/pipeline.hpp"
@@ -110,5 +111,15 @@ class ImageWriter {
 // written. Finishes `out`.
 Result<WriteReport> convert_stream(ImageReader& in, const Pipeline& plan, ImageWriter& out,
                                    const RunOptions& run = {});
+
+// Every row of `in` dithered (dither.hpp: the same bytes as dither() of the
+// whole image, for error diffusion and ordered methods alike) into `out`,
+// whose stored() must be what the dithered pixels convert to: create it
+// from dither_output_format() of in's format, in's space, and the target's
+// palette. Rows are read, dithered and written in order on the calling
+// thread, a strip of each held at a time. Finishes `out`.
+Result<WriteReport> dither_stream(ImageReader& in, const DitherTarget& target,
+                                  const DitherOptions& options, ImageWriter& out,
+                                  const ProgressCallback& progress = {});
 
 }  // namespace colourconv::fb
