@@ -7,9 +7,11 @@
 
 #include <cstring>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "colourconv/fb/convert.hpp"
+#include "colourconv/fb/pipeline.hpp"
 #include "colourconv/fb/sample_rules.hpp"
 
 namespace {
@@ -44,12 +46,30 @@ void BM_memcpy(benchmark::State& state) {
 // 3 and 4 bytes a pixel: the RGB888 and RGBA8888 images.
 BENCHMARK(BM_memcpy)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond);
 
+// A prebuilt plan, RGB888 sRGB → Display P3 (decode, matrix, encode per
+// pixel), on 1 and 2 workers: the strips' scaling, in the same run. Real
+// time, since the work is on other threads.
+void BM_pipeline_threads(benchmark::State& state) {
+  const Image src = random_image(RGB888);
+  Image dst = *Image::make(kSide, kSide, RGB888);
+  dst.set_space(*colourconv::rgb_space_by_name("display-p3"));
+  const Pipeline plan = *Pipeline::make(src.view(), std::as_const(dst).view());
+  const RunOptions run{static_cast<unsigned>(state.range(0)), nullptr};
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(plan.run(src.view(), dst.view(), run));
+    benchmark::ClobberMemory();
+  }
+  count(state, src.bytes().size(), dst.bytes().size());
+}
+BENCHMARK(BM_pipeline_threads)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
 void convert_benchmark(benchmark::State& state, const PixelFormat& from, const PixelFormat& to,
                        SimdLevel level) {
   const Image src = random_image(from);
   Image dst = *Image::make(kSide, kSide, to);
   ConvertOptions options;
   options.simd = level;
+  options.threads = 1;  // the kernels against memcpy and the naive loops, one core each
   for (auto _ : state) {
     benchmark::DoNotOptimize(convert(src.view(), dst.view(), options));
     benchmark::ClobberMemory();
