@@ -15,4 +15,7 @@ add_executable(colourconv
 target_include_directories(colourconv PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(colourconv PRIVATE colourconv::framebuffer colourconv::colour fmt::fmt
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
-install(TARGETS colourconv RUNTIME DESTINATION bin)
+# The OpenImageIO module goes where the executable looks for it
+# (framebuffer/CMakeLists.txt).
+install(TARGETS colourconv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS colourconv_oiio LIBRARY DESTINATION ${COLOURCONV_MODULE_INSTALL_DIR})

@@ -17,7 +17,12 @@ add_executable(framebuffer_tests ${FRAMEBUFFER_TESTS})
 target_include_directories(framebuffer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                      ${PROJECT_SOURCE_DIR}/framebuffer/src)
 find_package(GIF REQUIRED)  # the GIF test reads its files back with giflib
-target_link_libraries(framebuffer_tests PRIVATE colourconv::framebuffer GTest::gtest_main GIF::GIF)
+# The image-file tests make and check some of their files with OpenImageIO
+# itself, which the library only opens at run time (its module).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TEST_OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+target_link_libraries(framebuffer_tests PRIVATE colourconv::framebuffer GTest::gtest_main GIF::GIF
+                      PkgConfig::TEST_OIIO)
 target_compile_definitions(framebuffer_tests PRIVATE COLOURCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(framebuffer_tests DISCOVERY_TIMEOUT 60)
 
@@ -30,6 +35,7 @@ if(CLI_TESTS)
   target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt)
   target_compile_definitions(cli_tests PRIVATE
     COLOURCONV_EXE="$<TARGET_FILE:colourconv>"
+    COLOURCONV_OIIO_MODULE="$<TARGET_FILE:colourconv_oiio>"
     COLOURCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(cli_tests colourconv)
   gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
@@ -39,7 +45,6 @@ endif()
 # OpenColorIO. They are linked into this test only, never into the library or
 # the command line. Debian installs OpenColorIO's CMake package where
 # find_package does not look, so both come from pkg-config.
-find_package(PkgConfig REQUIRED)
 pkg_check_modules(CROSSCHECK REQUIRED IMPORTED_TARGET lcms2 OpenColorIO)
 file(GLOB CROSSCHECK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/crosscheck/*_test.cpp)
 add_executable(crosscheck_tests ${CROSSCHECK_TESTS})

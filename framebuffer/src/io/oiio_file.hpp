@@ -1,6 +1,13 @@
 // Image files through OpenImageIO: every format it reads except PNG (TIFF,
 // JPEG, OpenEXR, BMP other than palette ones, Targa, GIF, …) and TIFF, JPEG,
 // OpenEXR, BMP (24/32-bit) and Targa for writing.
+//
+// OpenImageIO is not linked into the library: its code lives in the module
+// libcolourconv-oiio.so (framebuffer/modules/oiio_module.cpp, behind
+// oiio_module_abi.hpp), opened the first time one of these is called
+// (module_loader.hpp says where it is looked for). When it cannot be opened
+// both return one Error naming it and why, e.g. "photo.tif: reading TIFF
+// needs the OpenImageIO module libcolourconv-oiio.so: <dlerror>".
 #pragma once
 
 #include <array>
