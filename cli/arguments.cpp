@@ -85,4 +85,18 @@ xy resolve_white(std::string_view text, const Observer& observer) {
   return *white;
 }
 
+WhiteObserver parse_white_observer(std::string_view name) {
+  if (!names_a_file(name)) return {take(builtin_observer_degrees(name)), std::nullopt};
+  Observer table;
+  parse_observer(name, table);
+  return {0, std::move(table)};
+}
+
+xy resolve_white(std::string_view text, const WhiteObserver& observer) {
+  Result<xy> white = observer.table ? white_point_by_name(text, *observer.table)
+                                    : white_point_by_name(text, observer.builtin_degrees);
+  if (!white) throw InputError("--white: " + white.error().message);
+  return *white;
+}
+
 }  // namespace colourconv::cli

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cctype>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -39,5 +40,16 @@ std::string observer_key(const Observer& observer);
 
 // A white given as `x,y` or a name: colorimetry/white_point.hpp.
 xy resolve_white(std::string_view text, const Observer& observer);
+
+// An --observer that only a white needs: a built-in observer's field size,
+// whose tables are loaded only if the white is integrated from a spectrum
+// (not for x,y or a tabulated white such as D65), or a user's table, loaded
+// at once so that a bad file is reported as parse_observer reports it.
+struct WhiteObserver {
+  int builtin_degrees = 2;  // 2 or 10, when there is no table
+  std::optional<Observer> table;
+};
+WhiteObserver parse_white_observer(std::string_view name);
+xy resolve_white(std::string_view text, const WhiteObserver& observer);
 
 }  // namespace colourconv::cli

@@ -88,8 +88,7 @@ struct Spaces {
 };
 
 Spaces resolve(const std::string& from, const std::string& to, const SpaceOptions& o) {
-  Observer loaded;
-  const Observer& observer = parse_observer(o.observer, loaded);
+  const WhiteObserver observer = parse_white_observer(o.observer);
   Result<RgbSpace> rgb = rgb_space_by_name(o.rgb);
   if (!rgb) throw InputError("--rgb: " + rgb.error().message);
   Spaces s;

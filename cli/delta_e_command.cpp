@@ -31,7 +31,7 @@ int run(const Options& o) {
   const ColourSpace space = take(colour_space_by_name(o.space), "--space");
   const DeltaEMethod method = take(delta_e_method_by_name(o.method), "--method");
   ConversionOptions options;
-  options.white = resolve_white(o.white, cie1931_2deg());
+  options.white = resolve_white(o.white, WhiteObserver{});  // the 1931 observer
   const bool ok = method == DeltaEMethod::ok;
   const Conversion conversion =
       take(Conversion::make(space, take(colour_space_by_name(ok ? "oklab" : "lab")), options));

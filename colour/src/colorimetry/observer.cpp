@@ -33,11 +33,17 @@ const Observer& cie1964_10deg() {
   return observer;
 }
 
-Result<const Observer*> observer_by_name(std::string_view name) {
+Result<int> builtin_observer_degrees(std::string_view name) {
   const std::string n = detail::lower(name);
-  if (n == "1931" || n == "2" || n == "cie1931" || n == "cie1931-2") return &cie1931_2deg();
-  if (n == "1964" || n == "10" || n == "cie1964" || n == "cie1964-10") return &cie1964_10deg();
+  if (n == "1931" || n == "2" || n == "cie1931" || n == "cie1931-2") return 2;
+  if (n == "1964" || n == "10" || n == "cie1964" || n == "cie1964-10") return 10;
   return Error{fmt::format("unknown observer '{}'; expected 1931 (or 2) or 1964 (or 10)", name)};
+}
+
+Result<const Observer*> observer_by_name(std::string_view name) {
+  const Result<int> degrees = builtin_observer_degrees(name);
+  if (!degrees) return degrees.error();
+  return *degrees == 2 ? &cie1931_2deg() : &cie1964_10deg();
 }
 
 Result<Observer> observer_from_table(const SpectralTable& table) {

@@ -112,6 +112,27 @@ TEST(ObserverByName, UnknownNameIsAnErrorNamingIt) {
   }
 }
 
+TEST(BuiltinObserverDegrees, NamesTheFieldSizeOfEveryDocumentedName) {
+  for (const char* name : {"1931", "2", "cie1931", "CIE1931-2"}) {
+    const Result<int> d = builtin_observer_degrees(name);
+    ASSERT_TRUE(d.ok()) << name;
+    EXPECT_EQ(*d, 2) << name;
+  }
+  for (const char* name : {"1964", "10", "cie1964", "Cie1964-10"}) {
+    const Result<int> d = builtin_observer_degrees(name);
+    ASSERT_TRUE(d.ok()) << name;
+    EXPECT_EQ(*d, 10) << name;
+  }
+}
+
+TEST(BuiltinObserverDegrees, UnknownNameIsObserverByNamesError) {
+  for (const char* name : {"", "1930", "3", "cie2006"}) {
+    const Result<int> d = builtin_observer_degrees(name);
+    ASSERT_FALSE(d.ok()) << "'" << name << "'";
+    EXPECT_EQ(d.error().message, observer_by_name(name).error().message);
+  }
+}
+
 TEST(ObserverFromTable, BuildsAnObserverFromThreeColumns) {
   SpectralTable t;
   t.source = "user.csv";

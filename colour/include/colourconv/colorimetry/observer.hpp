@@ -29,6 +29,12 @@ const Observer& cie1964_10deg();
 // "10", "cie1964" and "cie1964-10" the 10° one (case-insensitive).
 Result<const Observer*> observer_by_name(std::string_view name);
 
+// The field size of the built-in observer `name` names (2 or 10), or
+// observer_by_name's error, without loading its tables (which
+// observer_by_name parses on first use): builtin_observer_degrees("cie1964")
+// is 10.
+Result<int> builtin_observer_degrees(std::string_view name);
+
 // An observer from a user's table with three value columns x̄, ȳ, z̄.
 Result<Observer> observer_from_table(const SpectralTable& table);
 

@@ -24,4 +24,10 @@ inline constexpr xy kD50_RGB{0.3457, 0.3585};
 // A name or "x,y" (0 ≤ x, 0 < y, x + y ≤ 1).
 Result<xy> white_point_by_name(std::string_view name, const Observer& observer);
 
+// The same for the built-in observer of `field_degrees` (2: cie1931_2deg,
+// 10: cie1964_10deg), whose tables are loaded only when the white is not
+// tabulated and must be integrated: white_point_by_name("D65", 10) is the
+// CIE 15 10° white (0.31381, 0.33098) and parses no observer table.
+Result<xy> white_point_by_name(std::string_view name, int field_degrees);
+
 }  // namespace colourconv
