@@ -1,6 +1,7 @@
 // colourconv: the command-line face of the library.
 #include <cstdio>
 #include <exception>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -51,12 +52,20 @@ int run(int argc, char** argv) {
       " lines, or with --json as one JSON object per line.",
       "colourconv"};
   app.require_subcommand(0, 1);
-  app.set_version_flag("--version", version_text(), "Print the version and the data credits");
+  app.set_version_flag("--version", version_text, "Print the version and the data credits");
   app.footer("Errors go to stderr as one line; the exit status is 2 for bad usage or input.");
 
+  // Only the command being run declares its options (the image command alone
+  // declares dozens, which would cost every run); the others are there by
+  // name and summary for --help. The tool's own options are flags, so the
+  // first argument that is not an option names the command.
+  std::string_view chosen;
+  for (int i = 1; i < argc && chosen.empty(); ++i)
+    if (argv[i][0] != '-') chosen = argv[i];
   Action action;
   for (const Command& command : commands()) {
     CLI::App* sub = app.add_subcommand(command.name, command.summary);
+    if (command.name != chosen) continue;
     Action a = command.declare(*sub);
     sub->callback([&action, a] { action = a; });
   }
