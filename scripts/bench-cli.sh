@@ -101,6 +101,12 @@ mkdir -p "$tmp/in" "$tmp/out" "$tmp/log"
 cc_given=$cc
 mkdir -p "$tmp/bin"
 cp -- "$cc" "$tmp/bin/colourconv"
+# The OpenImageIO module goes along, in the same place relative to the copy (../lib/colourconv/).
+module=$(dirname -- "$cc")/../lib/colourconv/libcolourconv-oiio.so
+if [[ -f $module ]]; then
+  mkdir -p "$tmp/lib/colourconv"
+  cp -- "$module" "$tmp/lib/colourconv/"
+fi
 if "$tmp/bin/colourconv" --help >/dev/null 2>&1 || ! "$cc" --help >/dev/null 2>&1; then
   cc=$tmp/bin/colourconv
 fi
