@@ -4,7 +4,7 @@
 // Sources:
 // - ΔE*ab: CIE 15:2004 (CIELAB colour difference), √(ΔL*² + Δa*² + Δb*²).
 // - ΔE94: CIE 1994, as given by colour-science delta_E_CIE1994 (citing
-//   Lindbloom 2011; /work/notes/constants_issue3.md §5). S_L = 1,
+//   Lindbloom 2011). S_L = 1,
 //   S_C = 1 + K1·C*1, S_H = 1 + K2·C*1, ΔH² = Δa² + Δb² − ΔC² (clamped at 0
 //   against rounding); graphic arts: k_L = 1, K1 = 0.045, K2 = 0.015;
 //   textiles: k_L = 2, K1 = 0.048, K2 = 0.014; k_C = k_H = 1.

@@ -25,8 +25,7 @@
 // - chroma: CSS Color Module Level 4, "CSS Gamut Mapping to an RGB
 //   Destination" (https://drafts.csswg.org/css-color-4/#css-gamut-map), the
 //   binary search with local MINDE of its sample pseudocode (W3C Editor's
-//   Draft as rewritten in csswg-drafts 5d806c1, Dec 2023; text in
-//   /work/notes/constants_issue3.md §6): the chroma of the colour's OKLCh is
+//   Draft as rewritten in csswg-drafts 5d806c1, Dec 2023): the chroma of the colour's OKLCh is
 //   reduced at constant L and h by bisection, with JND = 0.02 (ΔEOK) and
 //   epsilon = 0.0001, until clipping the candidate moves it by less than JND
 //   (and by more than JND − epsilon, or until the bisection interval is

@@ -1,5 +1,5 @@
 // CIELUV (CIE 1976 L*u*v*), CIE 15 §8.2.2 (CIE 015:2004 p. 24, as implemented
-// by colour-science colour/models/cie_luv.py; /work/notes/constants_issue3.md §5).
+// by colour-science colour/models/cie_luv.py).
 //
 //   L* = 116 f(Y/Yn) − 16, with CIELAB's f (lab.hpp: exact fractions
 //        (6/29)³ and 841/108, so L* is bit-for-bit XYZ_to_Lab's L*)

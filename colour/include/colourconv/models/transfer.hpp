@@ -14,8 +14,7 @@
 // lstar         | L*/100 = (116 f(Y) − 16)/100, f as CIELAB        | CIE 15 §8.2.1               |
 // | pq            | ((c1 + c2 Y^m1)/(1 + c3 Y^m1))^m2, 1.0 = 10000 cd/m² | SMPTE ST 2084:2014 | |
 // hlg           | √(3E), E ≤ 1/12; a ln(12E − b) + c                | ITU-R BT.2100-2 (HLG OETF)  |
-// Constants as colour-science implements those standards (notes in the
-// closing note of issue 3); PQ: m1 = 2610/16384, m2 = 2523/4096·128,
+// Constants as colour-science implements those standards; PQ: m1 = 2610/16384, m2 = 2523/4096·128,
 // c1 = 3424/4096, c2 = 2413/4096·32, c3 = 2392/4096·32; HLG: a = 0.17883277,
 // b = 1 − 4a, c = 0.5 − a ln(4a).
 //

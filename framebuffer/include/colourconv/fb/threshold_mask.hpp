@@ -214,7 +214,7 @@ class ClusteredDotScreen {
 };
 
 // Default screen angles of the CMYK separations, in the order C, M, Y, K:
-// cyan 15°, magenta 75°, yellow 0°, black 45° (issue 5's defaults: cyan,
+// cyan 15°, magenta 75°, yellow 0°, black 45° (cyan,
 // black and magenta 30° apart, yellow, the lightest ink, in the 15° gap
 // left between magenta and cyan, since screens repeat every 90°).
 inline constexpr std::array<double, 4> kDefaultCMYKScreenAngles = {15.0, 75.0, 0.0, 45.0};
