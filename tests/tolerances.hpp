@@ -13,14 +13,14 @@ inline constexpr double kTable5Decimals = 0.5e-5;
 // data/README.md quotes 1 nm results to 6 decimals.
 inline constexpr double kQuoted6Decimals = 0.5e-6;
 
-// Issue 2: CCT accurate to 0.1 K, Duv to 1e-5 over 1000–40000 K, |Duv| ≤ 0.05.
+// CCT accurate to 0.1 K, Duv to 1e-5 over 1000–40000 K, |Duv| ≤ 0.05.
 inline constexpr double kCCT_K = 0.1;
 inline constexpr double kDuv = 1e-5;
-// Issue 2 pins the CCT of A and D65 to their quoted values within 0.5 K (the
+// The suite pins the CCT of A and D65 to their quoted values within 0.5 K (the
 // quotes have one decimal and depend on the summation range).
 inline constexpr double kQuotedCCT_K = 0.5;
 
-// Issue 2: a 10 nm sampling interpolated by the default method lands within
+// A 10 nm sampling interpolated by the default method lands within
 // 5e-4 of the 1 nm result (XYZ with Y of the white = 1).
 inline constexpr double kInterpolated10nmXYZ = 5e-4;
 
@@ -40,7 +40,7 @@ inline constexpr double kTable4Decimals = 0.5e-4;
 inline constexpr double kSixSignificantFigures = 5e-6;
 // Daylight tables print 3 decimals; +1e-9 as a printed tie (D50 555 nm 101.1585) is inexact.
 inline constexpr double kDaylightTable3Decimals = 0.5e-3 + 1e-9;
-// The brief's bound for CIE 15's daylight method against the CIE 1 nm D65 file.
+// The bound for CIE 15's daylight method against the CIE 1 nm D65 file.
 inline constexpr double kDaylightD65File = 1e-3;
 
 // colour-science docstrings print 7 decimals then "..." (truncated): within 1e-7.
@@ -64,7 +64,7 @@ inline constexpr double kCentralDifference = 1e-6;
 // One-sided difference of L*(t) at h = 1e-7 beside (6/29)³: off by h/(3t) ≈ 4e-6 relative.
 inline constexpr double kOneSidedDifference = 1e-5;
 
-// Issue 2: Sprague from 10 nm to 1 nm within 1e-4 of a smooth test function.
+// Sprague from 10 nm to 1 nm within 1e-4 of a smooth test function.
 inline constexpr double kSprague10nmSmooth = 1e-4;
 
 // IEC 61966-2-1 publishes the sRGB matrix rounded to 4 decimals.
@@ -72,7 +72,7 @@ inline constexpr double kIECMatrix4Decimals = 5e-5;
 // IEC's rounded constants make sRGB's branches miss by 2.9e-8 (encode) and 2.3e-9 (decode).
 inline constexpr double kSRGBBranchMismatch = 5e-8;
 
-// Issue 3: round trips between invertible spaces over a dense grid, in double.
+// Round trips between invertible spaces over a dense grid, in double.
 inline constexpr double kRoundTripDouble = 1e-9;
 // Sharma, Wu & Dalal 2005 Table 1 prints ΔE00 to 4 decimals: half a unit of the 4th.
 inline constexpr double kSharmaTable4Decimals = 0.5e-4;

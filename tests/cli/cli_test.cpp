@@ -393,7 +393,7 @@ TEST_F(Cli, DescribeTheD65WhiteFromItsChromaticity) {
   const Outcome r = run({"describe", "0.3127,0.3290", "--json"});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  // Issue 2: D65 from xy (0.3127, 0.3290) ≈ 6504.3 K.
+  // D65 from xy (0.3127, 0.3290): about 6504 K, the CCT CIE 15:2004 gives D65.
   EXPECT_NEAR(j["CCT_K"].get<double>(), 6504.3, 0.5);
   EXPECT_GT(j["Duv"].get<double>(), 0);                // daylight lies above the Planckian locus
   EXPECT_TRUE(j["dominant_wavelength_nm"].is_null());  // it is the white itself
@@ -405,7 +405,7 @@ TEST_F(Cli, DescribeANamedIlluminantIntegratesItsSpectrum) {
   ASSERT_EQ(a.status, 0) << a.err;
   const auto j = nlohmann::json::parse(a.out);
   // data/README.md self-check (c): A at 1 nm, 1931: x = 0.447574, y = 0.407439;
-  // issue 2: its CCT ≈ 2855.5 K.
+  // its CCT about 2856 K, illuminant A's nominal temperature (CIE 15:2004).
   EXPECT_NEAR(j["xy"][0].get<double>(), 0.447574, 5e-7);
   EXPECT_NEAR(j["xy"][1].get<double>(), 0.407439, 5e-7);
   EXPECT_NEAR(j["CCT_K"].get<double>(), 2855.5, 0.5);

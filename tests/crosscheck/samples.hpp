@@ -83,7 +83,7 @@ struct Worst {
     ++count;
     if (!(e <= error)) error = e, input = in;  // NaN counts as worst
   }
-  // One line for the log and the closing note.
+  // One line for the log: the worst sample and where it is.
   void print(const std::string& what, const std::string& unit) const {
     std::printf("[crosscheck] %-58s max %.3g %s over %zu at (%.9g, %.9g, %.9g)\n", what.c_str(),
                 error, unit.c_str(), count, input[0], input[1], input[2]);

@@ -1,7 +1,7 @@
 // Tests for colour/src/adaptation.cpp: von Kries-type chromatic adaptation.
 // The cone-response matrices are those of colour-science
-// colour/adaptation/datasets/cat.py (/work/notes/constants.md §5; Bradford
-// also lcms2 cmswtpnt.c, constants.md §7).
+// colour/adaptation/datasets/cat.py (Bradford also as in Little CMS 2's
+// cmswtpnt.c).
 #include "colourconv/adaptation/chromatic_adaptation.hpp"
 
 #include <gtest/gtest.h>
@@ -147,7 +147,7 @@ TEST(AdaptationMethodNames, RoundTripThroughNameOf) {
 }
 
 // The Bradford D65 → D50 matrix as published by Bruce Lindbloom (widely
-// copied; /work/notes/constants_issue3.md §7), 7 decimals. It uses the ASTM
+// copied), 7 decimals. It uses the ASTM
 // E308 whites D65 = (0.95047, 1, 1.08883) and D50 = (0.96422, 1, 0.82521),
 // so those are the whites compared here (with the 4-decimal xy whites the
 // first entry would be 1.04793 instead).

@@ -1,7 +1,7 @@
 // Tests for colour/src/chromaticity.cpp: XYZ ↔ xyY, CIE 1960 uv and CIE 1976
 // u'v'. Reference formulas: CIE 15:2018 §7.3 (x = X/(X+Y+Z)), §8.1
 // (u' = 4X/(X+15Y+3Z), v' = 9Y/(X+15Y+3Z)) and §9.1 (u = u', v = 2/3 v'), as
-// quoted in chromaticity.hpp and /work/notes/constants.md §8.
+// quoted in chromaticity.hpp.
 #include "colourconv/colorimetry/chromaticity.hpp"
 
 #include <gtest/gtest.h>

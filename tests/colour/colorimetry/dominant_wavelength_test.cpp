@@ -3,7 +3,7 @@
 //
 // Reference values: the colour-science dominant_wavelength,
 // complementary_wavelength and excitation_purity docstrings
-// (/work/notes/constants.md §10). colour-science reports the nearest 1 nm
+// (colour/colorimetry/dominant.py). colour-science reports the nearest 1 nm
 // locus sample; this library interpolates between samples, so wavelengths
 // are compared within half a sample. Its purple line may differ from ours
 // (380–780 nm), so the purple boundary point is not compared.
@@ -66,8 +66,8 @@ TEST(SpectralLocus, HonoursTheRange) {
   EXPECT_EQ(locus.back().wavelength_nm, 780);
 }
 
-// Issue 2: the dominant wavelength of a spectral point is its wavelength, and
-// its purity is 1.
+// By the definitions (CIE 15:2004): the dominant wavelength of a spectral
+// point is its wavelength, and its excitation purity is 1.
 TEST(DominantWavelength, OfSpectralPointsIsTheirWavelength) {
   for (const Observer* o : {&cie1931_2deg(), &cie1964_10deg()})
     for (int wl : {450, 480, 500, 520, 550, 580, 600, 650}) {

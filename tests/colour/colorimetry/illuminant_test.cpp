@@ -1,7 +1,7 @@
 // Tests for colour/src/illuminant.cpp: the tabulated CIE illuminants, CIE
 // daylight for any CCT, Planckian radiators, names, and the CIE 15 white
-// points. Reference figures are from data/README.md and
-// /work/notes/constants.md.
+// points. Reference figures are from data/README.md and the CIE and
+// colour-science sources cited beside them.
 #include "colourconv/colorimetry/illuminant.hpp"
 
 #include <gtest/gtest.h>
@@ -54,7 +54,7 @@ TEST(IlluminantByName, ResolvesEveryListedNameInAnyCase) {
   }
 }
 
-// Issue 2: Sprague for regular data, except the D-series daylight
+// Sprague for regular data, except the D-series daylight
 // illuminants, which the CIE interpolates linearly.
 TEST(IlluminantByName, DaylightIsLinearAndTheOthersSprague) {
   for (const std::string& name : illuminant_names()) {

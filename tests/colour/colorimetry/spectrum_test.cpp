@@ -94,8 +94,7 @@ TEST(Spectrum, SpragueReproducesAStraightLineEverywhere) {
     ASSERT_NEAR(s.at(wl), line(wl), kDoubleRounding) << wl;
 }
 
-// CIE 167:2005 Table V, as implemented by colour-science SpragueInterpolator
-// (/work/notes/constants.md §1).
+// CIE 167:2005 Table V, as implemented by colour-science SpragueInterpolator.
 TEST(Spectrum, SpragueBoundaryCoefficientsAreTheCie167Values) {
   constexpr std::array<std::array<double, 6>, 4> kCie167{{
       {884, -1960, 3033, -2648, 1080, -180},
@@ -127,7 +126,7 @@ TEST(Spectrum, SpragueBoundaryRowsExtrapolateLinearDataExactly) {
   }
 }
 
-// colour-science SpragueInterpolator docstring (/work/notes/constants.md §1):
+// colour-science SpragueInterpolator docstring:
 // y = [5.9200, 9.3700, 10.8135, 4.5100, 69.5900, 27.8007, 86.0500] at
 // x = 0..6 gives f(0.5) = 7.2185025..., f(0.25) = 6.7295161...,
 // f(0.75) = 7.8140625... (these fall in the first interval, so they exercise
@@ -144,7 +143,7 @@ TEST(Spectrum, SpragueMatchesTheColourScienceExample) {
 // G(λ; c, σ) = exp(−(λ − c)²/(2σ²)), sampled every 10 nm over 360–830 nm
 // and interpolated to 1 nm. Its curvature is moderate (σ = 40 nm is four
 // sample steps; linear interpolation would be off by ~4e-3), so Sprague must
-// stay within 1e-4 (issue 2) outside the first two and last two intervals,
+// stay within 1e-4 (tolerances.hpp) outside the first two and last two intervals,
 // where the CIE 167 boundary points (exact only for straight lines) take over.
 TEST(Spectrum, SpragueFrom10nmFollowsASmoothCurveWithin1e4) {
   auto f = [](double wl) {

@@ -262,7 +262,7 @@ TEST(ReflectanceToXYZ, SyntheticReflectancesAt1nmMatchThePlainSum) {
       }
 }
 
-// Issue 2: the same spectra sampled every 10 nm (360–830 nm) and interpolated
+// The same spectra sampled every 10 nm (360–830 nm) and interpolated
 // by the default method (Sprague) land within 5e-4 of the 1 nm result.
 TEST(ReflectanceToXYZ, TenNmSamplingWithSpragueIsWithin5e4OfThe1nmResult) {
   for (int degrees : {2, 10})
@@ -322,7 +322,7 @@ TEST(PerfectReflector, EqualsTheIlluminantWhiteExactly) {
     }
 }
 
-// Issue 2: a perfect reflector comes out at L* = 100, a* = b* = 0 exactly.
+// A perfect reflector comes out at L* = 100, a* = b* = 0 exactly.
 TEST(PerfectReflector, IsLab100_0_0Exactly) {
   for (const std::string& name : perfect_reflector_illuminants())
     for (int degrees : {2, 10}) {
@@ -349,7 +349,7 @@ TEST(PerfectReflector, IsLinearSRGBOneExactly) {
     }
 }
 
-// Issue 2: "its sRGB value is exactly (1, 1, 1) after Bradford adaptation";
+// Its sRGB value is exactly (1, 1, 1) after Bradford adaptation;
 // the encoded value, sRGB_encode of the linear one, must be exactly 1 too.
 TEST(PerfectReflector, IsEncodedSRGBOneExactly) {
   int cases = 0, failures = 0;

@@ -129,7 +129,7 @@ TEST(Rec2100HLGSpace, ALiftedBlackShowsLB) {
   EXPECT_NEAR(black.values[1], 0.005 / 1000, kDoubleRounding);
 }
 
-// Issue 3's bound: round trips over a dense signal grid, for the reference
+// kRoundTripDouble's bound: round trips over a dense signal grid, for the reference
 // display and two others, through XYZ, Lab, another RGB space and another HLG
 // display, measured in XYZ as for every other pair (colour_space_test.cpp).
 // In the signal itself the bound holds where every component is ≥ 1/16:

@@ -33,7 +33,7 @@ std::vector<double> first(const ConvertedColour& c, std::size_t n) {
   return {c.values.begin(), c.values.begin() + static_cast<long>(n)};
 }
 
-// Issue 3: round trips over a dense grid for every invertible pair, ≤ 1e-9
+// Round trips over a dense grid for every invertible pair, ≤ 1e-9
 // in double. The grid is 9³ encoded sRGB colours, taken into each space A;
 // A → B → A is compared with A in XYZ (so that hue, undefined for greys, does
 // not count). hex is left out: it quantises to 8 bits by definition.

@@ -4,8 +4,7 @@
 //   color-difference formula: implementation notes, supplementary test data,
 //   and mathematical observations", Color Res. Appl. 30(1) 21–30 (2005),
 //   Table 1, the 34 pairs, as transcribed in colour-science
-//   colour/difference/tests/test_delta_e.py (test_delta_E_CIE2000_Sharma2004)
-//   and copied to /work/notes/constants_issue3.md §1.
+//   colour/difference/tests/test_delta_e.py (test_delta_E_CIE2000_Sharma2004).
 // - ΔE94 and ΔE00 of three larger differences: colour-science
 //   test_delta_e.py @0177be6a (constants_issue3.md §5).
 #include "colourconv/difference/delta_e.hpp"

@@ -1,5 +1,5 @@
 // Tests for colour/src/gamut/gamut_mapping.cpp: clip, white and chroma (CSS
-// Color 4, /work/notes/constants_issue3.md §6) mapping into an RGB space.
+// Color 4 §13.2) mapping into an RGB space.
 // The properties tested are the contract of gamut_mapping.hpp: colours in
 // gamut come back bit for bit, mapped colours are in gamut, white keeps the
 // xy direction from the white, chroma keeps OKLCh L and h to within the

@@ -1,7 +1,7 @@
 // Tests for colour/src/gamut/gamut.cpp: gamut triangles in xy and u'v',
 // contains(), areas, coverage by polygon clipping and the area ratio, and
 // the out-of-gamut test of a colour.
-// Reference values: the primaries of /work/notes/constants_issue3.md §3
+// Reference values: the primaries of the built-in spaces
 // (colour-science datasets citing IEC 61966-2-1, ITU-R BT.2020-2, Apple
 // Display P3, Adobe RGB (1998), ITU-R BT.470-6); every area below is
 // computed here from those primaries by hand, not by the library.

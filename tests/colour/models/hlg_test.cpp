@@ -164,7 +164,7 @@ TEST(HLGEOTFInverse, MatchesColourScience) {
 
 // --- identities -------------------------------------------------------------
 
-// Issue 3's bound: round trips over a dense grid, for every display.
+// kRoundTripDouble's bound: round trips over a dense grid, for every display.
 TEST(HLGOOTF, RoundTripsOverADenseGrid) {
   for (const HLGDisplay& d : displays()) {
     double worst = 0;

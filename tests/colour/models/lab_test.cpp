@@ -1,5 +1,5 @@
 // Tests for colour/src/lab.cpp: CIELAB, CIE 15:2018 §8.2.1 / ISO/CIE 11664-4
-// (formulas in lab.hpp and /work/notes/constants.md §7: f(t) = t^(1/3) above
+// (formulas in lab.hpp: f(t) = t^(1/3) above
 // (6/29)³, (841/108) t + 4/29 below, L* = 116 f(Y/Yn) − 16,
 // a* = 500 [f(X/Xn) − f(Y/Yn)], b* = 200 [f(Y/Yn) − f(Z/Zn)]).
 #include "colourconv/models/lab.hpp"

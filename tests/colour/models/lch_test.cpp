@@ -1,7 +1,7 @@
 // Tests for colour/src/models/lch.cpp: LCh(ab) and LCh(uv), the polar forms
 // of CIELAB and CIELUV (lch.hpp). Reference values: the colour-science
-// docstrings of colour/models/cie_lab.py and cie_luv.py
-// (/work/notes/constants_issue3.md §8), printed to 7 decimals and cut.
+// docstrings of colour/models/cie_lab.py and cie_luv.py, printed to 7
+// decimals and cut.
 #include "colourconv/models/lch.hpp"
 
 #include <gtest/gtest.h>

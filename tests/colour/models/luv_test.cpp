@@ -1,6 +1,6 @@
 // Tests for colour/src/models/luv.cpp: CIELUV, CIE 15:2004 §8.2.2 (formulas
-// in luv.hpp and /work/notes/constants_issue3.md §5; reference values from
-// the colour-science docstrings of colour/models/cie_luv.py, §8).
+// in luv.hpp; reference values from the colour-science docstrings of
+// colour/models/cie_luv.py).
 #include "colourconv/models/luv.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // Tests for colour/src/models/oklab.cpp: OKLab and OKLCh, B. Ottosson, "A
 // perceptual color space for image processing" (2020),
-// https://bottosson.github.io/posts/oklab/ (/work/notes/constants_issue3.md §2).
+// https://bottosson.github.io/posts/oklab/.
 #include "colourconv/models/oklab.hpp"
 
 #include <gtest/gtest.h>

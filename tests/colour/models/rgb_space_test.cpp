@@ -1,7 +1,7 @@
 // Tests for colour/src/rgb_space.cpp: the sRGB space, the normalised primary
 // matrix (SMPTE RP 177) and the white-exact XYZ → linear RGB plan.
 // Reference values: IEC 61966-2-1:1999 as given by colour-science
-// colour/models/rgb/datasets/srgb.py (/work/notes/constants.md §6).
+// colour/models/rgb/datasets/srgb.py.
 #include "colourconv/models/rgb_space.hpp"
 
 #include <gtest/gtest.h>
@@ -83,7 +83,7 @@ std::vector<XYZ> source_whites() {
   return {white("D65"), white("D50"), white("A"), white("F2"), xy_to_XYZ(sRGB_space().white)};
 }
 
-// Issue 2: the white is exactly (1, 1, 1) after Bradford adaptation.
+// The white is exactly (1, 1, 1) after Bradford adaptation.
 TEST(XYZToLinearRGB, SourceWhiteIsExactlyOneWithBradford) {
   for (const XYZ& w : source_whites()) {
     const Vector3 rgb = XYZ_to_linear_RGB(sRGB_space(), w)(w);
@@ -180,10 +180,9 @@ TEST(NormalisedPrimaryMatrix, MatchesTheCSSColour4RationalMatrices) {
                      kDoubleRounding, "a98");
 }
 
-// IEC 61966-2-1's XYZ → sRGB matrix (as colour-science quotes it,
-// /work/notes/constants.md §6) is the inverse of its *rounded* 4-decimal
-// forward matrix, printed to 4 decimals: it differs from the exact inverse
-// of the matrix derived from the primaries by up to about 4e-4, so 5e-4.
+// IEC 61966-2-1's XYZ → sRGB matrix (as colour-science quotes it) is the inverse of its *rounded*
+// 4-decimal forward matrix, printed to 4 decimals: it differs from the exact inverse of the matrix
+// derived from the primaries by up to about 4e-4, so 5e-4.
 TEST(NormalisedPrimaryMatrix, InverseMatchesTheIECInverseToItsRounding) {
   const Matrix3 published{
       {{{3.2406, -1.5372, -0.4986}, {-0.9689, 1.8758, 0.0415}, {0.0557, -0.2040, 1.0570}}}};

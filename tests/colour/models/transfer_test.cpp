@@ -1,5 +1,5 @@
 // Tests for colour/src/models/transfer.cpp. First the sRGB transfer function, IEC
-// 61966-2-1:1999 (formulas in transfer.hpp and /work/notes/constants.md §6:
+// 61966-2-1:1999 (formulas in transfer.hpp:
 // V = 12.92 L for L ≤ 0.0031308, else 1.055 L^(1/2.4) − 0.055; L = V/12.92
 // for V ≤ 0.04045, else ((V + 0.055)/1.055)^2.4; negatives mirrored).
 #include "colourconv/models/transfer.hpp"
@@ -30,7 +30,7 @@ TEST(SRGBTransfer, BlackIsExact) {
 }
 
 // L(1) = ((1 + 0.055)/1.055)^2.4 = 1 and V(1) = 1.055 − 0.055 = 1: white is
-// exact both ways (issue 2 needs the perfect reflector at sRGB (1, 1, 1)).
+// exact both ways (so a perfect reflector is exactly sRGB (1, 1, 1)).
 TEST(SRGBTransfer, WhiteIsExact) {
   EXPECT_EQ(sRGB_decode(1.0), 1.0);
   EXPECT_EQ(sRGB_encode(1.0), 1.0)
@@ -91,7 +91,7 @@ TEST(SRGBTransfer, IsIncreasingAwayFromTheBreakPoint) {
 }
 
 // The other transfer functions (transfer.hpp). Worked examples from the
-// colour-science docstrings quoted in /work/notes/constants_issue3.md §4,
+// colour-science docstrings of colour/models/rgb/transfer_functions,
 // which print 7 decimals and stop ("…").
 TEST(TransferFunctions, ColourScienceExamples) {
   EXPECT_NEAR(rec709_OETF(0.18), 0.4090077, test::kTruncated7Decimals);

@@ -1,10 +1,10 @@
 // Tests for colour/src/temperature.cpp: the computed Planckian locus, CCT and
 // Duv (Ohno 2013 refined to the perpendicular foot) and the inverse.
 //
-// Reference values: issue 2 ("Tests that must exist and pass": A ≈ 2855.5 K
-// from its spectrum, D65 ≈ 6502.7 K from its 1 nm spectrum and ≈ 6504.3 K
-// from xy (0.3127, 0.3290)); colour-science uv_to_CCT_Ohno2013 docstring
-// (/work/notes/constants.md §9). The built-in observers' loci are cached, so
+// Reference values: A ≈ 2855.5 K from its spectrum, D65 ≈ 6502.7 K from its
+// 1 nm spectrum and ≈ 6504.3 K from xy (0.3127, 0.3290), the figures the
+// suite requires; colour-science uv_to_CCT_Ohno2013 docstring
+// (colour/temperature/ohno2013.py). The built-in observers' loci are cached, so
 // the sweeps below are fast.
 #include "colourconv/temperature/cct.hpp"
 
@@ -82,7 +82,7 @@ TEST(PlanckianLocus, BuiltInLociAreBuiltOnce) {
   EXPECT_EQ(&planckian_locus_1964(), &planckian_locus_1964());
 }
 
-// Issue 2: Planckian xy from 1000 K to 40000 K back to CCT within 0.1 K and
+// Planckian xy from 1000 K to 40000 K back to CCT within 0.1 K and
 // Duv within 1e-5.
 TEST(CCT, PlanckianChromaticitiesRoundTrip) {
   for (const Observer* o : {&cie1931_2deg(), &cie1964_10deg()})
@@ -95,7 +95,7 @@ TEST(CCT, PlanckianChromaticitiesRoundTrip) {
     }
 }
 
-// Issue 2: points off the locus at Duv ±0.02 and ±0.05.
+// Points off the locus at Duv ±0.02 and ±0.05.
 TEST(CCT, OffLocusPointsRoundTrip) {
   for (const Observer* o : {&cie1931_2deg(), &cie1964_10deg()})
     for (double T : log_spaced_temperatures())
@@ -135,7 +135,7 @@ TEST(CCT, OffsetIsAtDistanceDuvAlongTheNormalAbove) {
     }
 }
 
-// Issue 2: illuminant A from its spectrum ≈ 2855.5 K.
+// Illuminant A from its spectrum ≈ 2855.5 K.
 TEST(CCT, IlluminantAFromItsSpectrum) {
   const Result<Illuminant> a = illuminant_by_name("A");
   ASSERT_TRUE(a.ok());
@@ -160,7 +160,7 @@ TEST(CCT, IlluminantAIsOnTheLocusAtItsDefiningTemperature) {
   EXPECT_NEAR(r->Duv, 0, test::kDuv);
 }
 
-// Issue 2: D65 from its 1 nm spectrum ≈ 6502.7 K, above the locus.
+// D65 from its 1 nm spectrum ≈ 6502.7 K, above the locus.
 TEST(CCT, D65FromIts1nmSpectrum) {
   const Result<Illuminant> d65 = illuminant_by_name("D65");
   ASSERT_TRUE(d65.ok());
@@ -172,7 +172,7 @@ TEST(CCT, D65FromIts1nmSpectrum) {
   EXPECT_GT(r->Duv, 0);
 }
 
-// Issue 2: D65 from xy (0.3127, 0.3290) ≈ 6504.3 K, above the locus.
+// D65 from xy (0.3127, 0.3290) ≈ 6504.3 K, above the locus.
 TEST(CCT, D65FromItsRoundedChromaticity) {
   const Result<CCT_Duv> r = xy_to_CCT_Duv({0.3127, 0.3290}, cie1931_2deg());
   ASSERT_TRUE(r.ok());

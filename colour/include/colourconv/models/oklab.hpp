@@ -1,6 +1,6 @@
 // OKLab and OKLCh: B. Ottosson, "A perceptual color space for image
 // processing" (2020, matrices as updated 2021-01-25),
-// https://bottosson.github.io/posts/oklab/ — /work/notes/constants_issue3.md §2.
+// https://bottosson.github.io/posts/oklab/.
 //
 //   (l, m, s) = M1 · (X, Y, Z);  (l', m', s') = (∛l, ∛m, ∛s);  (L, a, b) = M2 · (l', m', s')
 // with Ottosson's M1 and M2 (10 decimals, as published). The inverses are
