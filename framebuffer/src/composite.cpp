@@ -53,12 +53,6 @@ Span1D overlap_1d(std::ptrdiff_t offset, std::size_t fg_size, std::size_t bg_siz
           static_cast<std::size_t>(end - first)};
 }
 
-bool overlap_in_memory(const ConstImageView& a, const ConstImageView& b) {
-  const std::byte *a0 = a.data(), *b0 = b.data();
-  const std::size_t an = a.layout().size_bytes(), bn = b.layout().size_bytes();
-  return std::less<>{}(a0, b0 + bn) && std::less<>{}(b0, a0 + an);
-}
-
 // Formats whose every channel has at most 8 bits (palettes hold 8-bit
 // entries): their values are exact in an 8-bit working row.
 bool fits_8_bits(const PixelFormat& f) {

@@ -1,6 +1,7 @@
 #include "colourconv/fb/image.hpp"
 
 #include <charconv>
+#include <functional>
 #include <limits>
 #include <new>
 #include <string>
@@ -178,6 +179,12 @@ ConstImageView Image::view() const noexcept {
   v.space_ = space_;
   v.palette_ = palette();
   return v;
+}
+
+bool overlap_in_memory(const ConstImageView& a, const ConstImageView& b) noexcept {
+  const std::byte *a0 = a.data(), *b0 = b.data();
+  const std::size_t an = a.layout().size_bytes(), bn = b.layout().size_bytes();
+  return std::less<>{}(a0, b0 + bn) && std::less<>{}(b0, a0 + an);
 }
 
 }  // namespace colourconv::fb

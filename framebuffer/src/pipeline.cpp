@@ -71,12 +71,6 @@ Error bad_index(std::uint32_t index, std::size_t x, std::size_t y, std::size_t s
                " entries"};
 }
 
-bool overlap(const ConstImageView& a, const ConstImageView& b) {
-  const std::byte *a0 = a.data(), *b0 = b.data();
-  const std::size_t an = a.layout().size_bytes(), bn = b.layout().size_bytes();
-  return std::less<>{}(a0, b0 + bn) && std::less<>{}(b0, a0 + an);
-}
-
 // Working storage of one strip's rows, grown on first use.
 struct Scratch {
   std::vector<float> rgba, rgb_in, rgb_out;
@@ -404,7 +398,8 @@ Result<RunReport> Pipeline::run(const ConstImageView& src, const ImageView& dst,
     return Error{"convert needs images of the same size: the source is " +
                  dims(src.width(), src.height()) + ", the destination " +
                  dims(dst.width(), dst.height())};
-  if (overlap(src, dst)) return Error{"the source and destination images overlap in memory"};
+  if (overlap_in_memory(src, dst))
+    return Error{"the source and destination images overlap in memory"};
   if (Result<bool> ok = check_view(src, plan_->src, "source"); !ok) return ok.error();
   if (Result<bool> ok = check_view(dst, plan_->dst, "destination"); !ok) return ok.error();
 

@@ -163,6 +163,10 @@ class Image {
   std::optional<Palette> palette_;
 };
 
+// Whether the bytes of two views (first pixel to the end of the last row's
+// pixels) share any memory.
+bool overlap_in_memory(const ConstImageView& a, const ConstImageView& b) noexcept;
+
 // Buffers above this many bytes are refused rather than attempted (64 GiB).
 inline constexpr std::size_t kMaxImageBytes = std::size_t{1} << 36;
 
