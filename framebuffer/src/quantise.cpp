@@ -2,14 +2,16 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <string>
-#include <thread>
 #include <unordered_set>
 
 #include "colourconv/difference/delta_e.hpp"
 #include "detail/match_coordinates.hpp"
 #include "detail/quantisers.hpp"
 #include "detail/rgb888.hpp"
+#include "detail/strips.hpp"
+#include "detail/weighted_select.hpp"
 
 namespace colourconv::fb {
 namespace {
@@ -24,22 +26,84 @@ constexpr Rgba8 unpack(std::uint32_t p) noexcept {
           static_cast<std::uint8_t>(p), 255};
 }
 
-// The image's distinct colours and their pixel counts, in code order.
-std::vector<WeightedColour> histogram(ConstImageView rgb, const detail::MatchCoordinates& m) {
-  std::vector<std::uint32_t> pixels;
-  pixels.reserve(rgb.width() * rgb.height());
+// The image's distinct colours and their pixel counts, in code order: the
+// pixels' codes sorted by a least-significant-digit radix sort (three passes
+// of 8 bits), counted in runs; their coordinates found on `threads` workers.
+std::vector<WeightedColour> histogram(ConstImageView rgb, const detail::MatchCoordinates& m,
+                                      unsigned threads) {
+  const std::size_t count = rgb.width() * rgb.height();
+  std::vector<std::uint32_t> pixels(count), scratch(count);
+  std::size_t at = 0;
   for (std::size_t y = 0; y < rgb.height(); ++y) {
     const std::byte* row = rgb.row(y);
-    for (std::size_t x = 0; x < rgb.width(); ++x) pixels.push_back(detail::pack_rgb(row + 3 * x));
+    for (std::size_t x = 0; x < rgb.width(); ++x) pixels[at++] = detail::pack_rgb(row + 3 * x);
   }
-  std::sort(pixels.begin(), pixels.end());
+  for (int shift = 0; shift < 24; shift += 8) {
+    std::size_t start[257] = {};
+    for (std::uint32_t p : pixels) ++start[((p >> shift) & 0xFF) + 1];
+    for (int d = 0; d < 256; ++d) start[d + 1] += start[d];
+    for (std::uint32_t p : pixels) scratch[start[(p >> shift) & 0xFF]++] = p;
+    pixels.swap(scratch);
+  }
+  scratch = {};
+  std::size_t distinct = count == 0 ? 0 : 1;
+  for (std::size_t i = 1; i < count; ++i) distinct += pixels[i] != pixels[i - 1];
   std::vector<WeightedColour> out;
-  for (std::size_t i = 0; i < pixels.size();) {
-    std::size_t j = i;
-    while (j < pixels.size() && pixels[j] == pixels[i]) ++j;
-    const Rgba8 c = unpack(pixels[i]);
-    out.push_back({pixels[i], static_cast<double>(j - i), m.from8(c.r, c.g, c.b)});
+  out.reserve(distinct);
+  for (std::size_t i = 0; i < count;) {
+    std::size_t j = i + 1;
+    while (j < count && pixels[j] == pixels[i]) ++j;
+    out.push_back({{}, pixels[i], static_cast<double>(j - i)});
     i = j;
+  }
+  constexpr std::size_t kBlock = 8192;
+  detail::run_strips(
+      (out.size() + kBlock - 1) / kBlock, threads, [&](std::size_t b0, std::size_t b1) {
+        for (std::size_t i = b0 * kBlock; i < std::min(out.size(), b1 * kBlock); ++i) {
+          const Rgba8 c = unpack(out[i].packed);
+          out[i].x = m.from8(c.r, c.g, c.b);
+        }
+      });
+  return out;
+}
+
+// The colours merged into cells of 2^kCellBits codes a side: one point per
+// occupied cell, at the weighted mean of its colours' coordinates, weighing
+// their pixels (in cell order; `packed` is the cell's first colour). Used
+// when there are at least kMinCells cells a centre and the merge at least
+// halves the points.
+constexpr int kCellBits = 2;
+constexpr std::size_t kMinCells = 8;
+std::vector<WeightedColour> merge_into_cells(std::span<const WeightedColour> colours) {
+  constexpr int bits = 8 - kCellBits;
+  std::vector<std::uint32_t> slot(std::size_t{1} << (3 * bits), UINT32_MAX);
+  struct Sum {
+    std::uint32_t packed;
+    double weight, x[3];
+  };
+  std::vector<Sum> sums;
+  for (const WeightedColour& c : colours) {
+    const std::uint32_t p = c.packed;
+    const std::uint32_t cell = (p >> (16 + kCellBits)) << (2 * bits) |
+                               ((p >> (8 + kCellBits)) & ((1u << bits) - 1)) << bits |
+                               ((p >> kCellBits) & ((1u << bits) - 1));
+    if (slot[cell] == UINT32_MAX) {
+      slot[cell] = static_cast<std::uint32_t>(sums.size());
+      sums.push_back({p, 0, {0, 0, 0}});
+    }
+    Sum& s = sums[slot[cell]];
+    s.weight += c.weight;
+    for (int a = 0; a < 3; ++a) s.x[a] += c.weight * c.x[a];
+  }
+  std::vector<WeightedColour> out;
+  out.reserve(sums.size());
+  for (std::uint32_t index : slot) {
+    if (index == UINT32_MAX) continue;
+    const Sum& s = sums[index];
+    out.push_back({{static_cast<float>(s.x[0] / s.weight), static_cast<float>(s.x[1] / s.weight),
+                    static_cast<float>(s.x[2] / s.weight)},
+                   s.packed,
+                   s.weight});
   }
   return out;
 }
@@ -52,41 +116,46 @@ void sort_by_lightness(std::vector<Rgba8>& entries, const detail::MatchCoordinat
   });
 }
 
+// The quality report: every distinct colour mapped by `nearest`, its
+// CIEDE2000 to the entry weighted by its pixels. The differences are found
+// on `threads` workers; the sums run in colour order on one thread.
 QuantiseQuality measure(std::span<const WeightedColour> colours, const Palette& palette,
-                        const RgbSpace& space, MatchSpace match) {
-  const NearestColour nearest(palette, space, match);
+                        const NearestColour& nearest, const RgbSpace& space, unsigned threads) {
   const detail::Lab8 lab(space);
+  std::vector<Lab> entry_lab;
+  for (const Rgba8& e : palette.entries()) entry_lab.push_back(lab(pack(e)));
   struct Sample {
     double delta_e, weight;
   };
-  std::vector<Sample> samples;
-  samples.reserve(colours.size());
-  double total = 0, sum = 0;
-  for (const WeightedColour& c : colours) {
-    const Rgba8 rgb = unpack(c.packed);
-    const Rgba8& e = palette[nearest.nearest8(rgb.r, rgb.g, rgb.b)];
-    const double d = pack(e) == c.packed ? 0.0 : delta_E_2000(lab(c.packed), lab(pack(e)));
-    samples.push_back({d, c.weight});
-    total += c.weight;
-    sum += c.weight * d;
-  }
-  std::sort(samples.begin(), samples.end(),
-            [](const Sample& a, const Sample& b) { return a.delta_e < b.delta_e; });
+  std::vector<Sample> samples(colours.size());
+  constexpr std::size_t kBlock = 8192;
+  detail::run_strips(
+      (colours.size() + kBlock - 1) / kBlock, threads, [&](std::size_t b0, std::size_t b1) {
+        for (std::size_t i = b0 * kBlock; i < std::min(colours.size(), b1 * kBlock); ++i) {
+          const WeightedColour& c = colours[i];
+          const Rgba8 rgb = unpack(c.packed);
+          const std::uint8_t e = nearest.nearest8(rgb.r, rgb.g, rgb.b);
+          const double d =
+              pack(palette[e]) == c.packed ? 0.0 : delta_E_2000(lab(c.packed), entry_lab[e]);
+          samples[i] = {d, c.weight};
+        }
+      });
   QuantiseQuality q;
   q.distinct_colours = colours.size();
+  if (colours.empty()) return q;
+  double total = 0, sum = 0, max = 0;
+  for (const Sample& s : samples)
+    total += s.weight, sum += s.weight * s.delta_e, max = std::max(max, s.delta_e);
   q.mean_delta_E_2000 = sum / total;
-  q.max_delta_E_2000 = samples.back().delta_e;
+  q.max_delta_E_2000 = max;
   // Nearest rank: the ⌈0.95 n⌉-th smallest pixel value.
   const auto pixels = static_cast<std::uint64_t>(total);
   const std::uint64_t rank = (95 * pixels + 99) / 100;
-  double running = 0;
-  for (const Sample& s : samples) {
-    running += s.weight;
-    if (running >= static_cast<double>(rank)) {
-      q.p95_delta_E_2000 = s.delta_e;
-      break;
-    }
-  }
+  q.p95_delta_E_2000 = detail::weighted_select(
+                           samples.begin(), samples.end(), static_cast<double>(rank),
+                           [](const Sample& x, const Sample& y) { return x.delta_e < y.delta_e; },
+                           [](const Sample& x) { return x.weight; })
+                           ->delta_e;
   return q;
 }
 
@@ -119,12 +188,16 @@ Result<Quantisation> quantise(ConstImageView image, const QuantiseOptions& optio
   Result<detail::Rgb888> rgb = detail::to_rgb888(image, space);
   if (!rgb) return rgb.error();
   const detail::MatchCoordinates m(space, options.space);
-  const std::vector<WeightedColour> all = histogram(rgb->view, m);
+  const std::vector<WeightedColour> all = histogram(rgb->view, m, options.threads);
 
   // The colours the method must represent: those not fixed.
-  std::vector<WeightedColour> others;
-  for (const WeightedColour& c : all)
-    if (!fixed_codes.contains(c.packed)) others.push_back(c);
+  std::vector<WeightedColour> others_storage;
+  std::span<const WeightedColour> others = all;
+  if (!fixed_codes.empty()) {
+    for (const WeightedColour& c : all)
+      if (!fixed_codes.contains(c.packed)) others_storage.push_back(c);
+    others = others_storage;
+  }
 
   std::vector<Rgba8> generated;
   int iterations = 0;
@@ -143,10 +216,19 @@ Result<Quantisation> quantise(ConstImageView image, const QuantiseOptions& optio
       case QuantiseMethod::KMeans: {
         std::vector<detail::Point3> fixed_points;
         for (const Rgba8& c : fixed) fixed_points.push_back(m.from8(c.r, c.g, c.b));
-        // Every pixel takes part: those of a fixed colour pull nothing away
-        // from it, since it is at distance 0 from its own centre.
-        detail::KMeansResult r = detail::kmeans(all, detail::median_cut(others, k), fixed_points,
-                                                std::max(1, options.max_iterations));
+        // Many colours are merged into cells (quantise.hpp); the pixels of
+        // fixed colours take part as they are: they pull nothing away from
+        // a fixed centre, being at distance 0 from it.
+        std::vector<WeightedColour> points = merge_into_cells(others);
+        if (points.size() < kMinCells * k || 2 * points.size() > others.size())
+          points.assign(others.begin(), others.end());
+        const std::size_t movable = points.size();
+        if (!fixed_codes.empty())
+          for (const WeightedColour& c : all)
+            if (fixed_codes.contains(c.packed)) points.push_back(c);
+        detail::KMeansResult r =
+            detail::kmeans(points, detail::median_cut(std::span(points).first(movable), k),
+                           fixed_points, std::max(1, options.max_iterations), options.threads);
         centres = std::move(r.centres);
         iterations = r.iterations;
         break;
@@ -164,15 +246,31 @@ Result<Quantisation> quantise(ConstImageView image, const QuantiseOptions& optio
   if (entries.empty()) entries.push_back({0, 0, 0, 255});  // only for an empty histogram
   Result<Palette> palette = Palette::make(std::move(entries));
   if (!palette) return palette.error();
-  const QuantiseQuality quality = measure(all, *palette, space, options.space);
-  Quantisation q{std::move(*palette), quality};
-  q.quality.iterations = iterations;
-  return q;
+  NearestColour nearest(*palette, space, options.space);
+  QuantiseQuality quality;
+  if (options.report_quality) {
+    quality = measure(all, *palette, nearest, space, options.threads);
+  } else {
+    quality.mean_delta_E_2000 = quality.p95_delta_E_2000 = quality.max_delta_E_2000 = NAN;
+    quality.distinct_colours = all.size();
+  }
+  quality.iterations = iterations;
+  return Quantisation{std::move(*palette), quality, std::move(nearest)};
 }
 
 Result<Image> map_to_palette(ConstImageView image, const Palette& palette, MatchSpace match,
-                             std::size_t threads) {
+                             unsigned threads) {
   if (palette.empty()) return Error{"cannot map an image to an empty palette"};
+  return map_to_palette(image, palette, NearestColour(palette, image.space(), match), threads);
+}
+
+Result<Image> map_to_palette(ConstImageView image, const Palette& palette,
+                             const NearestColour& nearest, unsigned threads) {
+  if (palette.empty()) return Error{"cannot map an image to an empty palette"};
+  if (nearest.size() != palette.size())
+    return Error{"cannot map an image with a search over " + std::to_string(nearest.size()) +
+                 " colours to a palette of " + std::to_string(palette.size()) +
+                 " (expected the search built for that palette)"};
   const RgbSpace& space = image.space();
   Result<detail::Rgb888> rgb = detail::to_rgb888(image, space);
   if (!rgb) return rgb.error();
@@ -180,26 +278,20 @@ Result<Image> map_to_palette(ConstImageView image, const Palette& palette, Match
   if (!out) return out.error();
   out->set_space(space);
   out->set_palette(palette);
-  const NearestColour nearest(palette, space, match);
   const ImageView dst = out->view();
   const ConstImageView src = rgb->view;
-  const auto band = [&](std::size_t y0, std::size_t y1) {
-    for (std::size_t y = y0; y < y1; ++y) {
-      const std::byte* p = src.row(y);
-      std::byte* row = dst.row(y);
-      for (std::size_t x = 0; x < src.width(); ++x, p += 3)
-        row[x] = static_cast<std::byte>(nearest.nearest8(static_cast<std::uint8_t>(p[0]),
-                                                         static_cast<std::uint8_t>(p[1]),
-                                                         static_cast<std::uint8_t>(p[2])));
-    }
-  };
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = std::min(threads, image.height());
-  std::vector<std::thread> workers;
-  for (std::size_t t = 1; t < threads; ++t)
-    workers.emplace_back(band, image.height() * t / threads, image.height() * (t + 1) / threads);
-  band(0, image.height() / threads);
-  for (std::thread& w : workers) w.join();
+  const std::size_t rows = detail::strip_rows(src.width());
+  detail::run_strips(
+      (src.height() + rows - 1) / rows, threads, [&](std::size_t s0, std::size_t s1) {
+        for (std::size_t y = s0 * rows; y < std::min(src.height(), s1 * rows); ++y) {
+          const std::byte* p = src.row(y);
+          std::byte* row = dst.row(y);
+          for (std::size_t x = 0; x < src.width(); ++x, p += 3)
+            row[x] = static_cast<std::byte>(nearest.nearest8(static_cast<std::uint8_t>(p[0]),
+                                                             static_cast<std::uint8_t>(p[1]),
+                                                             static_cast<std::uint8_t>(p[2])));
+        }
+      });
   return out;
 }
 

@@ -124,4 +124,45 @@ void BM_naive_brute_force(benchmark::State& state) {
 }
 BENCHMARK(BM_naive_brute_force)->Arg(16)->Arg(256)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// quantise() to 256 colours (k-means seeded by median cut, in OKLab) of a
+// 1024² photograph-like image with sensor-like noise (σ 3 and 12 codes: many
+// distinct colours, as in a real photograph), on 1 thread and on all; the
+// baseline in the same run is map_to_palette of the result (one cold
+// NearestColour), which any quantiser must also pay.
+void BM_quantise_256(benchmark::State& state) {
+  static const Image low = test::photo_like_image(1024, 1024, 5, 3.0),
+                     high = test::photo_like_image(1024, 1024, 5, 12.0);
+  const Image& image = state.range(0) == 3 ? low : high;
+  QuantiseOptions o;
+  o.colours = 256;
+  o.threads = static_cast<std::size_t>(state.range(1));
+  QuantiseQuality q;
+  for (auto _ : state) {
+    Result<Quantisation> r = quantise(image.view(), o);
+    q = r->quality;
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["distinct"] = static_cast<double>(q.distinct_colours);
+  state.counters["iterations"] = q.iterations;
+  state.counters["mean_dE00"] = q.mean_delta_E_2000;
+  state.SetItemsProcessed(state.iterations() * 1024 * 1024);
+}
+BENCHMARK(BM_quantise_256)
+    ->ArgsProduct({{3, 12}, {1, 0}})
+    ->ArgNames({"noise", "threads"})
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+void BM_quantise_256_baseline_map(benchmark::State& state) {
+  static const Image image = test::photo_like_image(1024, 1024, 5, 12.0);
+  static const Palette palette = quantise(image.view())->palette;
+  for (auto _ : state) {
+    Result<Image> out = map_to_palette(image.view(), palette);
+    benchmark::DoNotOptimize(out);
+  }
+  state.SetItemsProcessed(state.iterations() * 1024 * 1024);
+}
+BENCHMARK(BM_quantise_256_baseline_map)->UseRealTime()->Unit(benchmark::kMillisecond);
+
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 #include <utility>
 
@@ -203,6 +204,80 @@ TEST(Quantise, AnyPixelFormatQuantisesAsItsRgb888) {
     o.colours = 32;
     EXPECT_EQ(quantise(other.view(), o)->palette, quantise(rgb.view(), o)->palette) << f.name;
   }
+}
+
+// A photograph's worth of distinct colours (noise σ 12 codes: far more than
+// eight 4×4×4 cells a centre), where k-means runs over the merged cells.
+TEST(Quantise, ManyColoursGiveTheSameResultOnEveryThreadCount) {
+  const Image image = test::photo_like_image(512, 384, 21, 12.0);
+  QuantiseOptions o;
+  o.colours = 256, o.threads = 1;
+  const Quantisation one = *quantise(image.view(), o);
+  EXPECT_GT(one.quality.distinct_colours, 100000u);
+  EXPECT_EQ(one.palette.size(), 256u);
+  for (unsigned threads : {0u, 2u, 3u}) {
+    o.threads = threads;
+    const Quantisation many = *quantise(image.view(), o);
+    EXPECT_EQ(many.palette, one.palette) << threads;
+    EXPECT_EQ(many.quality.mean_delta_E_2000, one.quality.mean_delta_E_2000) << threads;
+    EXPECT_EQ(many.quality.p95_delta_E_2000, one.quality.p95_delta_E_2000) << threads;
+    EXPECT_EQ(many.quality.iterations, one.quality.iterations) << threads;
+  }
+  // The report is the mapped image against the original, as for few colours.
+  const Image mapped = *map_to_palette(image.view(), one.palette, one.nearest);
+  const DeltaEStatistics s = *delta_E_2000_statistics(image.view(), mapped.view());
+  EXPECT_NEAR(one.quality.mean_delta_E_2000, s.mean, 1e-9);
+  EXPECT_EQ(one.quality.p95_delta_E_2000, s.p95);
+  EXPECT_EQ(one.quality.max_delta_E_2000, s.max);
+}
+
+// Few cells but more colours than N (a gradient 1 code a step, in 38 cells
+// of 4×4×4 codes): the colours themselves are clustered, so about N entries
+// come out (two centres may round to one 8-bit colour), not one a cell.
+TEST(Quantise, FewCellsStillGiveNColours) {
+  Image image = *Image::make(300, 1, formats::RGB888);
+  for (std::size_t x = 0; x < 300; ++x) {
+    std::byte* p = image.view().row(0) + 3 * x;
+    p[0] = static_cast<std::byte>(x / 2), p[1] = static_cast<std::byte>(x % 2), p[2] = std::byte{9};
+  }
+  QuantiseOptions o;
+  o.colours = 200;
+  const std::size_t entries = quantise(image.view(), o)->palette.size();
+  EXPECT_GE(entries, 190u);
+  EXPECT_LE(entries, 200u);
+}
+
+TEST(Quantise, TheReportCanBeLeftOutAndThePaletteIsTheSame) {
+  const Image image = test::photo_like_image(160, 120, 4, 6.0);
+  QuantiseOptions o;
+  o.colours = 64;
+  const Quantisation with = *quantise(image.view(), o);
+  o.report_quality = false;
+  const Quantisation without = *quantise(image.view(), o);
+  EXPECT_EQ(without.palette, with.palette);
+  EXPECT_TRUE(std::isnan(without.quality.mean_delta_E_2000));
+  EXPECT_TRUE(std::isnan(without.quality.p95_delta_E_2000));
+  EXPECT_EQ(without.quality.distinct_colours, with.quality.distinct_colours);
+  EXPECT_EQ(without.quality.iterations, with.quality.iterations);
+}
+
+// Mapping with the quantiser's own search (its table already filled) is
+// mapping with a fresh one; a search for another palette is refused.
+TEST(Quantise, MappingWithTheQuantisersSearchIsTheSame) {
+  const Image image = test::photo_like_image(96, 64, 13);
+  QuantiseOptions o;
+  o.colours = 48;
+  const Quantisation q = *quantise(image.view(), o);
+  const Image fresh = *map_to_palette(image.view(), q.palette);
+  const Image reused = *map_to_palette(image.view(), q.palette, q.nearest, 2);
+  for (std::size_t y = 0; y < image.height(); ++y)
+    ASSERT_TRUE(
+        std::equal(fresh.view().row(y), fresh.view().row(y) + image.width(), reused.view().row(y)))
+        << y;
+  const Palette cga = *builtin_palette("cga");
+  EXPECT_EQ(map_to_palette(image.view(), cga, q.nearest).error().message,
+            "cannot map an image with a search over 48 colours to a palette of 16 (expected the "
+            "search built for that palette)");
 }
 
 TEST(Quantise, BadRequestsSayWhatIsExpected) {

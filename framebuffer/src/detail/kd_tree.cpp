@@ -63,9 +63,12 @@ std::uint32_t KdTree::build(std::vector<std::uint32_t>& order, std::uint32_t beg
   return id;
 }
 
-NearestPoint KdTree::nearest(const Point3& q) const noexcept {
-  NearestPoint best;
-  if (nodes_.empty()) return best;
+// The depth-first search both queries share: `best.bound()` is the distance
+// beyond which a point cannot change the answer, `best.offer(index, d)`
+// takes a point's distance.
+template <class Best>
+void KdTree::search(const Point3& q, Best& best) const noexcept {
+  if (nodes_.empty()) return;
   struct Item {
     std::uint32_t node;
     float bound;
@@ -75,14 +78,11 @@ NearestPoint KdTree::nearest(const Point3& q) const noexcept {
   stack[top++] = {0, 0.0f};
   while (top > 0) {
     const Item item = stack[--top];
-    if (item.bound > best.distance) continue;
+    if (item.bound > best.bound()) continue;
     const Node& n = nodes_[item.node];
     if (n.leaf) {
-      for (std::uint32_t i = n.begin; i < n.end; ++i) {
-        const float d = squared_distance(points_[i], q);
-        const std::uint32_t index = index_[i];
-        if (d < best.distance || (d == best.distance && index < best.index)) best = {index, d};
-      }
+      for (std::uint32_t i = n.begin; i < n.end; ++i)
+        best.offer(index_[i], squared_distance(points_[i], q));
       continue;
     }
     const float diff = q[n.axis] - n.split;
@@ -92,7 +92,37 @@ NearestPoint KdTree::nearest(const Point3& q) const noexcept {
     stack[top++] = {far, std::max(item.bound, plane)};
     stack[top++] = {near, item.bound};
   }
-  return best;
+}
+
+NearestPoint KdTree::nearest(const Point3& q) const noexcept {
+  struct Best {
+    NearestPoint p;
+    float bound() const noexcept { return p.distance; }
+    void offer(std::uint32_t index, float d) noexcept {
+      if (d < p.distance || (d == p.distance && index < p.index)) p = {index, d};
+    }
+  } best;
+  search(q, best);
+  return best.p;
+}
+
+NearestTwo KdTree::nearest_two(const Point3& q) const noexcept {
+  struct Best {
+    NearestTwo two;
+    float bound() const noexcept { return two.second; }
+    void offer(std::uint32_t index, float d) noexcept {
+      NearestPoint& first = two.nearest;
+      if (d < first.distance || (d == first.distance && index < first.index)) {
+        // The displaced best becomes the runner-up (+Inf before any point).
+        two.second = first.distance;
+        first = {index, d};
+      } else if (d < two.second) {
+        two.second = d;
+      }
+    }
+  } best;
+  search(q, best);
+  return best.two;
 }
 
 }  // namespace colourconv::fb::detail

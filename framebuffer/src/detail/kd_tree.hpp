@@ -36,6 +36,14 @@ struct NearestPoint {
   float distance = std::numeric_limits<float>::infinity();  // squared
 };
 
+// The nearest point and the distance of the runner-up: the least distance
+// among the other points (+Inf when there is one point). k-means keeps the
+// runner-up as a lower bound for the points it need not search again.
+struct NearestTwo {
+  NearestPoint nearest;
+  float second = std::numeric_limits<float>::infinity();  // squared
+};
+
 // The reference: every point, in index order, the first of least distance.
 NearestPoint brute_force_nearest(std::span<const Point3> points, const Point3& q) noexcept;
 
@@ -46,6 +54,10 @@ class KdTree {
 
   // Equal to brute_force_nearest over the points given to the constructor.
   NearestPoint nearest(const Point3& q) const noexcept;
+  // `nearest` equal to nearest(q); `second` the least distance of the other
+  // points, exactly (a subtree is skipped only when its bound exceeds the
+  // runner-up's distance so far, which is at least the best's).
+  NearestTwo nearest_two(const Point3& q) const noexcept;
   std::size_t size() const noexcept { return points_.size(); }
 
  private:
@@ -56,6 +68,8 @@ class KdTree {
     std::uint32_t begin = 0, end = 0;  // leaf: points_[begin, end)
     std::uint32_t left = 0, right = 0;
   };
+  template <class Best>
+  void search(const Point3& q, Best& best) const noexcept;
   std::uint32_t build(std::vector<std::uint32_t>& order, std::uint32_t begin, std::uint32_t end,
                       std::span<const Point3> points, int depth);
 

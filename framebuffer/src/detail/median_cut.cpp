@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "detail/quantisers.hpp"
+#include "detail/weighted_select.hpp"
 
 namespace colourconv::fb::detail {
 namespace {
@@ -52,19 +53,16 @@ std::vector<Centre> median_cut(std::span<const WeightedColour> colours, std::siz
       if (box.variance(a) > box.variance(axis)) axis = a;
     const auto first = c.begin() + static_cast<std::ptrdiff_t>(box.begin);
     const auto last = c.begin() + static_cast<std::ptrdiff_t>(box.end);
-    std::sort(first, last, [axis](const WeightedColour& a, const WeightedColour& b) {
-      return a.x[axis] < b.x[axis] || (a.x[axis] == b.x[axis] && a.packed < b.packed);
-    });
-    // The weighted median: the first colour at which half the weight is reached.
-    std::size_t cut = box.begin + 1;
-    double running = 0;
-    for (std::size_t i = box.begin; i < box.end; ++i) {
-      running += c[i].weight;
-      if (2 * running >= box.weight) {
-        cut = i + 1;
-        break;
-      }
-    }
+    // The weighted median along the axis (colours in order of that
+    // coordinate, then of code): the first colour at which half the weight
+    // is reached ends the lower box.
+    const auto median = weighted_select(
+        first, last, 0.5 * box.weight,
+        [axis](const WeightedColour& a, const WeightedColour& b) {
+          return a.x[axis] < b.x[axis] || (a.x[axis] == b.x[axis] && a.packed < b.packed);
+        },
+        [](const WeightedColour& a) { return a.weight; });
+    std::size_t cut = box.begin + static_cast<std::size_t>(median - first) + 1;
     cut = std::clamp(cut, box.begin + 1, box.end - 1);
     boxes[chosen] = make_box(c, box.begin, cut);
     boxes.push_back(make_box(c, cut, box.end));

@@ -14,9 +14,9 @@
 namespace colourconv::fb::detail {
 
 struct WeightedColour {
+  Point3 x{};                // matching-space coordinates
   std::uint32_t packed = 0;  // r << 16 | g << 8 | b
   double weight = 0;         // pixels
-  Point3 x{};                // matching-space coordinates
 };
 
 using Centre = std::array<double, 3>;
@@ -32,8 +32,9 @@ struct KMeansResult {
   int iterations = 0;
 };
 // `seeds` are the movable centres' starting points; `fixed` centres take part
-// in the assignment but never move.
+// in the assignment but never move. The assignment runs on `threads` workers
+// (0: every core); the result is the same for every count.
 KMeansResult kmeans(std::span<const WeightedColour> colours, std::vector<Centre> seeds,
-                    std::span<const Point3> fixed, int max_iterations);
+                    std::span<const Point3> fixed, int max_iterations, unsigned threads = 1);
 
 }  // namespace colourconv::fb::detail

@@ -19,9 +19,19 @@
 //   into one becomes a leaf of its parent.
 // - KMeans (Lloyd's algorithm over the weighted colours): seeded by
 //   MedianCut, each iteration assigns every colour to its nearest centre
-//   (an exact k-d tree search) and moves each centre to the weighted mean of
-//   its colours, until no assignment changes or `max_iterations`; a centre
-//   left with no colours is moved to the colour farthest from its centre.
+//   (exact: Hamerly's bounds skip only the searches whose answer they prove,
+//   and the rest go through a k-d tree) and moves each centre to the
+//   weighted mean of its colours, until no assignment changes or
+//   `max_iterations`; a centre left with no colours is moved to the colour
+//   farthest from its centre. An image of many colours (a photograph's
+//   sensor noise makes most of its pixels distinct) is first merged into
+//   cells of 4×4×4 codes, each a colour at the weighted mean of its colours'
+//   coordinates with their pixels' weight, when that leaves at least eight
+//   cells a centre and at most half the colours: a cell is about 1.5 % of
+//   the RGB cube a side, small beside a centre's region. On the 1024² test
+//   photograph of scripts/bench-cli.sh (800 000 distinct colours, 75 000
+//   cells) the mean CIEDE2000 of the 256-colour result is 3.510 with cells
+//   and 3.507 without.
 // A mean is taken back to RGB by the inverse of the matching space's
 // conversion, clamped to the RGB cube, rounded to 8-bit codes.
 //
@@ -37,7 +47,8 @@
 //   gives it back unchanged.
 // - Generated entries are opaque and ordered by lightness (then by code).
 // - Deterministic: no random numbers are drawn; equal inputs give equal
-//   palettes on every run and machine (all sums in double, in a fixed order).
+//   palettes on every run and machine and for every `threads` (all sums in
+//   double, in a fixed order).
 //
 // The quality report is the quantised image (mapped by map_to_palette, no
 // dithering) against the original, in CIEDE2000 as image_difference.hpp
@@ -71,6 +82,12 @@ struct QuantiseOptions {
   MatchSpace space = MatchSpace::OKLab;
   std::vector<Rgba8> fixed;  // must be in the palette
   int max_iterations = 24;   // KMeans
+  // Workers for the k-means assignment and the quality report (0: every
+  // core, 1: the calling thread); the result is the same for every count.
+  unsigned threads = 0;
+  // Whether to measure the quality report (a CIEDE2000 for every distinct
+  // colour of the image); when false, its three figures are NaN.
+  bool report_quality = true;
 };
 
 struct QuantiseQuality {
@@ -84,15 +101,22 @@ struct QuantiseQuality {
 struct Quantisation {
   Palette palette;
   QuantiseQuality quality;
+  // The search the quality report mapped the image's colours with: handing
+  // it to map_to_palette reuses its filled 8-bit table.
+  NearestColour nearest;
 };
 
 Result<Quantisation> quantise(ConstImageView image, const QuantiseOptions& options = {});
 
 // The image as INDEXED8 with `palette` (set on the result, as is the
 // image's RGB space): each pixel the NearestColour entry in `match`.
-// `threads` bands of rows are mapped at once, sharing one NearestColour
-// (0: one a hardware thread); the result does not depend on it.
+// Strips of rows run on `threads` workers (0: every core, 1: the calling
+// thread), sharing one NearestColour; the result does not depend on it.
 Result<Image> map_to_palette(ConstImageView image, const Palette& palette,
-                             MatchSpace match = MatchSpace::OKLab, std::size_t threads = 1);
+                             MatchSpace match = MatchSpace::OKLab, unsigned threads = 0);
+// The same with a search already built for the palette, in the image's RGB
+// space (e.g. Quantisation::nearest, whose table the quality report filled).
+Result<Image> map_to_palette(ConstImageView image, const Palette& palette,
+                             const NearestColour& nearest, unsigned threads = 0);
 
 }  // namespace colourconv::fb
