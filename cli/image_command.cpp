@@ -520,7 +520,7 @@ int run(const Options& o) {
   const RgbSpace space = o.to.empty() ? image.space() : take(rgb_space_by_name(o.to), "--to");
   std::optional<Palette> palette;
   std::optional<QuantiseQuality> quality;
-  std::optional<NearestColour> quantised_search;  // the quantiser's, table filled
+  std::optional<Image> quantised;  // the image mapped by the quantiser
   std::optional<DitherQuality> dither_figure;
   const bool dithering = !o.dither.empty();
   const bool format_is_input = raw_in && o.in_format.empty();
@@ -559,11 +559,12 @@ int run(const Options& o) {
       q.space = convert_options.match;
       q.threads = convert_options.threads;
       q.report_quality = o.describe || o.output.json;  // the figures are reported only there
+      q.map_image = !dithering;
       Progress progress("quantising");
       Quantisation result = take(quantise(in_space, q));
       palette = result.palette;
       quality = result.quality;
-      quantised_search = std::move(result.nearest);
+      quantised = std::move(result.mapped);
     } else if (!o.palette.empty()) {
       palette = palette_by_name_or_file(o.palette);
     }
@@ -606,10 +607,9 @@ int run(const Options& o) {
       image = std::move(dithered);
     } else {
       Progress progress("mapping to the palette");
-      Image mapped = take(
-          quantised_search
-              ? map_to_palette(in_space, *palette, *quantised_search, convert_options.threads)
-              : map_to_palette(in_space, *palette, convert_options.match, convert_options.threads));
+      Image mapped = quantised ? std::move(*quantised)
+                               : take(map_to_palette(in_space, *palette, convert_options.match,
+                                                     convert_options.threads));
       mapped.set_space(space);
       image = std::move(mapped);
     }

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <unordered_set>
 
 #include "colourconv/difference/delta_e.hpp"
+#include "detail/kd_tree.hpp"
 #include "detail/match_coordinates.hpp"
 #include "detail/quantisers.hpp"
 #include "detail/rgb888.hpp"
@@ -26,42 +28,105 @@ constexpr Rgba8 unpack(std::uint32_t p) noexcept {
           static_cast<std::uint8_t>(p), 255};
 }
 
-// The image's distinct colours and their pixel counts, in code order: the
-// pixels' codes sorted by a least-significant-digit radix sort (three passes
-// of 8 bits), counted in runs; their coordinates found on `threads` workers.
-std::vector<WeightedColour> histogram(ConstImageView rgb, const detail::MatchCoordinates& m,
-                                      unsigned threads) {
-  const std::size_t count = rgb.width() * rgb.height();
-  std::vector<std::uint32_t> pixels(count), scratch(count);
-  std::size_t at = 0;
-  for (std::size_t y = 0; y < rgb.height(); ++y) {
-    const std::byte* row = rgb.row(y);
-    for (std::size_t x = 0; x < rgb.width(); ++x) pixels[at++] = detail::pack_rgb(row + 3 * x);
-  }
-  for (int shift = 0; shift < 24; shift += 8) {
+constexpr std::size_t kBlock = 8192;  // colours per block of parallel work
+
+// Least-significant-digit radix sort of 24-bit colour codes held in the bits
+// from `shift` up (three passes of 8 bits; stable, so what lies below
+// `shift` — a pixel's number — keeps its order within a colour).
+template <class T>
+void radix_sort_codes(std::vector<T>& items, int shift) {
+  std::vector<T> scratch(items.size());
+  for (int digit = shift; digit < shift + 24; digit += 8) {
     std::size_t start[257] = {};
-    for (std::uint32_t p : pixels) ++start[((p >> shift) & 0xFF) + 1];
+    for (T v : items) ++start[((v >> digit) & 0xFF) + 1];
     for (int d = 0; d < 256; ++d) start[d + 1] += start[d];
-    for (std::uint32_t p : pixels) scratch[start[(p >> shift) & 0xFF]++] = p;
-    pixels.swap(scratch);
+    for (T v : items) scratch[start[(v >> digit) & 0xFF]++] = v;
+    items.swap(scratch);
   }
-  scratch = {};
+}
+
+// The image's distinct colours, in code order, with their pixel counts and
+// their coordinates (found on `threads` workers). With `pixels`, also every
+// pixel's number (y · width + x) in order of colour: code << 40 | number.
+struct Histogram {
+  std::vector<WeightedColour> colours;
+  std::vector<std::uint64_t> pixels;  // empty unless asked for
+};
+
+constexpr int kPixelBits = 40;
+
+Histogram histogram(ConstImageView rgb, const detail::MatchCoordinates& m, bool with_pixels,
+                    unsigned threads) {
+  const std::size_t count = rgb.width() * rgb.height();
+  Histogram h;
+  std::vector<std::uint32_t> codes;
+  const auto code_of = [&](std::size_t i) {
+    return with_pixels ? static_cast<std::uint32_t>(h.pixels[i] >> kPixelBits) : codes[i];
+  };
+  if (with_pixels) {
+    h.pixels.resize(count);
+    std::size_t at = 0;
+    for (std::size_t y = 0; y < rgb.height(); ++y) {
+      const std::byte* row = rgb.row(y);
+      for (std::size_t x = 0; x < rgb.width(); ++x, ++at)
+        h.pixels[at] = std::uint64_t{detail::pack_rgb(row + 3 * x)} << kPixelBits | at;
+    }
+    radix_sort_codes(h.pixels, kPixelBits);
+  } else {
+    codes.resize(count);
+    std::size_t at = 0;
+    for (std::size_t y = 0; y < rgb.height(); ++y) {
+      const std::byte* row = rgb.row(y);
+      for (std::size_t x = 0; x < rgb.width(); ++x) codes[at++] = detail::pack_rgb(row + 3 * x);
+    }
+    radix_sort_codes(codes, 0);
+  }
   std::size_t distinct = count == 0 ? 0 : 1;
-  for (std::size_t i = 1; i < count; ++i) distinct += pixels[i] != pixels[i - 1];
-  std::vector<WeightedColour> out;
-  out.reserve(distinct);
+  for (std::size_t i = 1; i < count; ++i) distinct += code_of(i) != code_of(i - 1);
+  h.colours.reserve(distinct);
   for (std::size_t i = 0; i < count;) {
+    const std::uint32_t code = code_of(i);
     std::size_t j = i + 1;
-    while (j < count && pixels[j] == pixels[i]) ++j;
-    out.push_back({{}, pixels[i], static_cast<double>(j - i)});
+    while (j < count && code_of(j) == code) ++j;
+    h.colours.push_back({{}, code, static_cast<double>(j - i)});
     i = j;
   }
-  constexpr std::size_t kBlock = 8192;
+  std::vector<WeightedColour>& out = h.colours;
   detail::run_strips(
       (out.size() + kBlock - 1) / kBlock, threads, [&](std::size_t b0, std::size_t b1) {
         for (std::size_t i = b0 * kBlock; i < std::min(out.size(), b1 * kBlock); ++i) {
           const Rgba8 c = unpack(out[i].packed);
           out[i].x = m.from8(c.r, c.g, c.b);
+        }
+      });
+  return h;
+}
+
+// Each distinct colour's palette entry, by NearestColour's rules (an entry
+// of exactly that colour, the lowest-indexed; else the first of least float
+// squared distance), over the colours' own coordinates: the k-d tree search
+// NearestColour makes, without its table of every 8-bit colour.
+std::vector<std::uint8_t> nearest_entries(std::span<const WeightedColour> colours,
+                                          const Palette& palette, const detail::MatchCoordinates& m,
+                                          unsigned threads) {
+  std::vector<detail::Point3> points;
+  std::vector<std::uint32_t> exact;  // code << 8 | index, sorted: lowest index first
+  for (std::size_t i = 0; i < palette.size(); ++i) {
+    const Rgba8& e = palette[i];
+    points.push_back(m.from8(e.r, e.g, e.b));
+    exact.push_back(pack(e) << 8 | static_cast<std::uint32_t>(i));
+  }
+  std::sort(exact.begin(), exact.end());
+  const detail::KdTree tree(points);
+  std::vector<std::uint8_t> out(colours.size());
+  detail::run_strips(
+      (colours.size() + kBlock - 1) / kBlock, threads, [&](std::size_t b0, std::size_t b1) {
+        for (std::size_t i = b0 * kBlock; i < std::min(colours.size(), b1 * kBlock); ++i) {
+          const std::uint32_t key = colours[i].packed << 8;
+          const auto it = std::lower_bound(exact.begin(), exact.end(), key);
+          out[i] = static_cast<std::uint8_t>(it != exact.end() && (*it >> 8) == colours[i].packed
+                                                 ? *it & 0xFF
+                                                 : tree.nearest(colours[i].x).index);
         }
       });
   return out;
@@ -116,11 +181,12 @@ void sort_by_lightness(std::vector<Rgba8>& entries, const detail::MatchCoordinat
   });
 }
 
-// The quality report: every distinct colour mapped by `nearest`, its
-// CIEDE2000 to the entry weighted by its pixels. The differences are found
-// on `threads` workers; the sums run in colour order on one thread.
-QuantiseQuality measure(std::span<const WeightedColour> colours, const Palette& palette,
-                        const NearestColour& nearest, const RgbSpace& space, unsigned threads) {
+// The quality report: every distinct colour's CIEDE2000 to its entry,
+// weighted by its pixels. The differences are found on `threads` workers;
+// the sums run in colour order on one thread.
+QuantiseQuality measure(std::span<const WeightedColour> colours,
+                        std::span<const std::uint8_t> entries, const Palette& palette,
+                        const RgbSpace& space, unsigned threads) {
   const detail::Lab8 lab(space);
   std::vector<Lab> entry_lab;
   for (const Rgba8& e : palette.entries()) entry_lab.push_back(lab(pack(e)));
@@ -128,13 +194,11 @@ QuantiseQuality measure(std::span<const WeightedColour> colours, const Palette& 
     double delta_e, weight;
   };
   std::vector<Sample> samples(colours.size());
-  constexpr std::size_t kBlock = 8192;
   detail::run_strips(
       (colours.size() + kBlock - 1) / kBlock, threads, [&](std::size_t b0, std::size_t b1) {
         for (std::size_t i = b0 * kBlock; i < std::min(colours.size(), b1 * kBlock); ++i) {
           const WeightedColour& c = colours[i];
-          const Rgba8 rgb = unpack(c.packed);
-          const std::uint8_t e = nearest.nearest8(rgb.r, rgb.g, rgb.b);
+          const std::uint8_t e = entries[i];
           const double d =
               pack(palette[e]) == c.packed ? 0.0 : delta_E_2000(lab(c.packed), entry_lab[e]);
           samples[i] = {d, c.weight};
@@ -188,7 +252,8 @@ Result<Quantisation> quantise(ConstImageView image, const QuantiseOptions& optio
   Result<detail::Rgb888> rgb = detail::to_rgb888(image, space);
   if (!rgb) return rgb.error();
   const detail::MatchCoordinates m(space, options.space);
-  const std::vector<WeightedColour> all = histogram(rgb->view, m, options.threads);
+  Histogram h = histogram(rgb->view, m, options.map_image, options.threads);
+  const std::vector<WeightedColour>& all = h.colours;
 
   // The colours the method must represent: those not fixed.
   std::vector<WeightedColour> others_storage;
@@ -226,9 +291,9 @@ Result<Quantisation> quantise(ConstImageView image, const QuantiseOptions& optio
         if (!fixed_codes.empty())
           for (const WeightedColour& c : all)
             if (fixed_codes.contains(c.packed)) points.push_back(c);
-        detail::KMeansResult r =
-            detail::kmeans(points, detail::median_cut(std::span(points).first(movable), k),
-                           fixed_points, std::max(1, options.max_iterations), options.threads);
+        detail::KMeansResult r = detail::kmeans(
+            points, detail::median_cut(std::span(points).first(movable), k), fixed_points,
+            std::max(1, options.max_iterations), options.min_improvement, options.threads);
         centres = std::move(r.centres);
         iterations = r.iterations;
         break;
@@ -246,31 +311,39 @@ Result<Quantisation> quantise(ConstImageView image, const QuantiseOptions& optio
   if (entries.empty()) entries.push_back({0, 0, 0, 255});  // only for an empty histogram
   Result<Palette> palette = Palette::make(std::move(entries));
   if (!palette) return palette.error();
-  NearestColour nearest(*palette, space, options.space);
-  QuantiseQuality quality;
-  if (options.report_quality) {
-    quality = measure(all, *palette, nearest, space, options.threads);
-  } else {
-    quality.mean_delta_E_2000 = quality.p95_delta_E_2000 = quality.max_delta_E_2000 = NAN;
-    quality.distinct_colours = all.size();
-  }
+  Quantisation q{std::move(*palette), {}, std::nullopt};
+  QuantiseQuality& quality = q.quality;
+  quality.distinct_colours = all.size();
   quality.iterations = iterations;
-  return Quantisation{std::move(*palette), quality, std::move(nearest)};
+  quality.mean_delta_E_2000 = quality.p95_delta_E_2000 = quality.max_delta_E_2000 = NAN;
+  if (!options.report_quality && !options.map_image) return q;
+  const std::vector<std::uint8_t> entry_of = nearest_entries(all, q.palette, m, options.threads);
+  if (options.report_quality) {
+    quality = measure(all, entry_of, q.palette, space, options.threads);
+    quality.iterations = iterations;
+  }
+  if (options.map_image) {
+    // Each pixel, in order of colour, takes its colour's entry; the image is
+    // made with stride = width, so a pixel's number is its byte.
+    Result<Image> mapped = Image::make(image.width(), image.height(), formats::INDEXED8);
+    if (!mapped) return mapped.error();
+    mapped->set_space(space);
+    mapped->set_palette(q.palette);
+    std::byte* bytes = mapped->view().row(0);
+    std::size_t colour = 0;
+    for (std::size_t i = 0; i < h.pixels.size(); ++i) {
+      if (i > 0 && h.pixels[i] >> kPixelBits != h.pixels[i - 1] >> kPixelBits) ++colour;
+      bytes[h.pixels[i] & ((std::uint64_t{1} << kPixelBits) - 1)] =
+          static_cast<std::byte>(entry_of[colour]);
+    }
+    q.mapped = std::move(*mapped);
+  }
+  return q;
 }
 
 Result<Image> map_to_palette(ConstImageView image, const Palette& palette, MatchSpace match,
                              unsigned threads) {
   if (palette.empty()) return Error{"cannot map an image to an empty palette"};
-  return map_to_palette(image, palette, NearestColour(palette, image.space(), match), threads);
-}
-
-Result<Image> map_to_palette(ConstImageView image, const Palette& palette,
-                             const NearestColour& nearest, unsigned threads) {
-  if (palette.empty()) return Error{"cannot map an image to an empty palette"};
-  if (nearest.size() != palette.size())
-    return Error{"cannot map an image with a search over " + std::to_string(nearest.size()) +
-                 " colours to a palette of " + std::to_string(palette.size()) +
-                 " (expected the search built for that palette)"};
   const RgbSpace& space = image.space();
   Result<detail::Rgb888> rgb = detail::to_rgb888(image, space);
   if (!rgb) return rgb.error();
@@ -278,6 +351,7 @@ Result<Image> map_to_palette(ConstImageView image, const Palette& palette,
   if (!out) return out.error();
   out->set_space(space);
   out->set_palette(palette);
+  const NearestColour nearest(palette, space, match);
   const ImageView dst = out->view();
   const ConstImageView src = rgb->view;
   const std::size_t rows = detail::strip_rows(src.width());

@@ -224,7 +224,7 @@ TEST(Quantise, ManyColoursGiveTheSameResultOnEveryThreadCount) {
     EXPECT_EQ(many.quality.iterations, one.quality.iterations) << threads;
   }
   // The report is the mapped image against the original, as for few colours.
-  const Image mapped = *map_to_palette(image.view(), one.palette, one.nearest);
+  const Image mapped = *map_to_palette(image.view(), one.palette);
   const DeltaEStatistics s = *delta_E_2000_statistics(image.view(), mapped.view());
   EXPECT_NEAR(one.quality.mean_delta_E_2000, s.mean, 1e-9);
   EXPECT_EQ(one.quality.p95_delta_E_2000, s.p95);
@@ -261,23 +261,28 @@ TEST(Quantise, TheReportCanBeLeftOutAndThePaletteIsTheSame) {
   EXPECT_EQ(without.quality.iterations, with.quality.iterations);
 }
 
-// Mapping with the quantiser's own search (its table already filled) is
-// mapping with a fresh one; a search for another palette is refused.
-TEST(Quantise, MappingWithTheQuantisersSearchIsTheSame) {
-  const Image image = test::photo_like_image(96, 64, 13);
-  QuantiseOptions o;
-  o.colours = 48;
-  const Quantisation q = *quantise(image.view(), o);
-  const Image fresh = *map_to_palette(image.view(), q.palette);
-  const Image reused = *map_to_palette(image.view(), q.palette, q.nearest, 2);
-  for (std::size_t y = 0; y < image.height(); ++y)
-    ASSERT_TRUE(
-        std::equal(fresh.view().row(y), fresh.view().row(y) + image.width(), reused.view().row(y)))
-        << y;
-  const Palette cga = *builtin_palette("cga");
-  EXPECT_EQ(map_to_palette(image.view(), cga, q.nearest).error().message,
-            "cannot map an image with a search over 48 colours to a palette of 16 (expected the "
-            "search built for that palette)");
+// The quantiser's own mapping (from the colours it counted) is
+// map_to_palette's (a search of every pixel), with fixed colours and
+// without, for many colours and few.
+TEST(Quantise, MappingByTheQuantiserIsMapToPalette) {
+  for (double noise : {3.0, 12.0}) {
+    const Image image = test::photo_like_image(300, 200, 13, noise);
+    for (std::size_t fixed : {0u, 3u}) {
+      QuantiseOptions o;
+      o.colours = 48, o.map_image = true;
+      if (fixed) o.fixed = {{0, 0, 0, 255}, {255, 255, 255, 255}, {175, 45, 35, 255}};
+      const Quantisation q = *quantise(image.view(), o);
+      ASSERT_TRUE(q.mapped);
+      EXPECT_EQ(*q.mapped->palette(), q.palette);
+      const Image want = *map_to_palette(image.view(), q.palette);
+      for (std::size_t y = 0; y < image.height(); ++y)
+        ASSERT_TRUE(std::equal(want.view().row(y), want.view().row(y) + image.width(),
+                               q.mapped->view().row(y)))
+            << "noise " << noise << ", fixed " << fixed << ", row " << y;
+      o.map_image = false;
+      EXPECT_FALSE(quantise(image.view(), o)->mapped);
+    }
+  }
 }
 
 TEST(Quantise, BadRequestsSayWhatIsExpected) {

@@ -65,7 +65,8 @@ bool surely_nearer(double u, double l) noexcept {
 }  // namespace
 
 KMeansResult kmeans(std::span<const WeightedColour> colours, std::vector<Centre> seeds,
-                    std::span<const Point3> fixed, int max_iterations, unsigned threads) {
+                    std::span<const Point3> fixed, int max_iterations, double tolerance,
+                    unsigned threads) {
   KMeansResult result;
   const std::size_t nf = fixed.size(), k = seeds.size(), n = colours.size();
   result.centres = std::move(seeds);
@@ -76,6 +77,7 @@ KMeansResult kmeans(std::span<const WeightedColour> colours, std::vector<Centre>
   std::vector<Point3> points(m), previous;
   std::vector<double> drift(m, 0.0), half_gap(m, 0.0);
   for (std::size_t j = 0; j < nf; ++j) points[j] = fixed[j];
+  double previous_error = INFINITY;
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
     previous = points;
     for (std::size_t j = 0; j < k; ++j) points[nf + j] = to_point(result.centres[j]);
@@ -124,14 +126,37 @@ KMeansResult kmeans(std::span<const WeightedColour> colours, std::vector<Centre>
     result.iterations = iteration + 1;
     if (!changed.load()) break;
     // Each movable centre to the weighted mean of its colours.
-    std::vector<double> weight(k, 0.0);
-    std::vector<Centre> sum(k, Centre{0, 0, 0});
+    // The sums run over every centre, fixed ones too, for the squared error.
+    std::vector<double> weight(m, 0.0), sum_squares(m, 0.0);
+    std::vector<Centre> sum(m, Centre{0, 0, 0});
     for (std::size_t i = 0; i < n; ++i) {
-      if (assignment[i] < nf) continue;
-      const std::size_t j = assignment[i] - nf;
-      weight[j] += colours[i].weight;
-      for (int a = 0; a < 3; ++a) sum[j][a] += colours[i].weight * colours[i].x[a];
+      const std::size_t j = assignment[i];
+      const double w = colours[i].weight;
+      weight[j] += w;
+      for (int a = 0; a < 3; ++a) {
+        const double x = colours[i].x[a];
+        sum[j][a] += w * x;
+        sum_squares[j] += w * x * x;
+      }
     }
+    // The weighted squared error of this assignment about the centres it
+    // moves them to (Σ w|x − c|² = Σ w|x|² − 2 c·Σ w x + W |c|², c = Σ w x / W
+    // for a movable centre).
+    double error = 0;
+    for (std::size_t j = 0; j < m; ++j) {
+      if (weight[j] == 0) continue;
+      double cross = 0, centre2 = 0;
+      for (int a = 0; a < 3; ++a) {
+        const double c = j < nf ? double{points[j][a]} : sum[j][a] / weight[j];
+        cross += c * sum[j][a], centre2 += c * c;
+      }
+      error += sum_squares[j] - 2 * cross + weight[j] * centre2;
+    }
+    const bool converged =
+        tolerance > 0 && iteration > 0 && previous_error - error <= tolerance * previous_error;
+    previous_error = error;
+    weight.erase(weight.begin(), weight.begin() + static_cast<std::ptrdiff_t>(nf));
+    sum.erase(sum.begin(), sum.begin() + static_cast<std::ptrdiff_t>(nf));
     const bool any_empty = std::find(weight.begin(), weight.end(), 0.0) != weight.end();
     // An empty centre goes to the colour farthest from its own centre (the
     // float squared distance the search gives).
@@ -156,6 +181,7 @@ KMeansResult kmeans(std::span<const WeightedColour> colours, std::vector<Centre>
       far_distance[far] = 0;
       for (int a = 0; a < 3; ++a) result.centres[j][a] = colours[far].x[a];
     }
+    if (converged) break;
   }
   return result;
 }

@@ -35,6 +35,7 @@ struct KMeansResult {
 // in the assignment but never move. The assignment runs on `threads` workers
 // (0: every core); the result is the same for every count.
 KMeansResult kmeans(std::span<const WeightedColour> colours, std::vector<Centre> seeds,
-                    std::span<const Point3> fixed, int max_iterations, unsigned threads = 1);
+                    std::span<const Point3> fixed, int max_iterations, double tolerance,
+                    unsigned threads = 1);
 
 }  // namespace colourconv::fb::detail

@@ -165,7 +165,7 @@ TEST(KMeans, HamerlysBoundsGiveLloydsIterationBitForBit) {
       if (seed == 2) fixed = {colours[0].x, colours[17].x};
       const KMeansResult want = lloyd(colours, seeds, fixed, 30);
       for (unsigned threads : {1u, 3u}) {
-        const KMeansResult got = kmeans(colours, seeds, fixed, 30, threads);
+        const KMeansResult got = kmeans(colours, seeds, fixed, 30, 0.0, threads);
         ASSERT_EQ(got.iterations, want.iterations) << seed << " " << k << " " << threads;
         ASSERT_EQ(got.centres.size(), want.centres.size());
         for (std::size_t j = 0; j < k; ++j)
@@ -178,6 +178,19 @@ TEST(KMeans, HamerlysBoundsGiveLloydsIterationBitForBit) {
   }
 }
 
+// Stopping when the squared error falls by less than a fraction only ends
+// Lloyd's iteration early: the centres are those of that many iterations.
+TEST(KMeans, TheImprovementRuleStopsLloydsIterationEarly) {
+  const std::vector<WeightedColour> colours = clustered_colours(20000, 4);
+  const std::vector<Centre> seeds = median_cut(colours, 64);
+  const KMeansResult all = kmeans(colours, seeds, {}, 40, 0.0, 2);
+  const KMeansResult early = kmeans(colours, seeds, {}, 40, 1e-3, 2);
+  EXPECT_LT(early.iterations, all.iterations);
+  const KMeansResult want = lloyd(colours, seeds, {}, early.iterations);
+  for (std::size_t j = 0; j < seeds.size(); ++j)
+    for (int a = 0; a < 3; ++a) ASSERT_EQ(early.centres[j][a], want.centres[j][a]) << j;
+}
+
 TEST(KMeans, EmptyCentresAreReseededAsLloydsIterationDoes) {
   const std::vector<WeightedColour> colours = clustered_colours(5000, 9);
   // Seeds far from every colour, and three at one point: all but one start
@@ -185,7 +198,7 @@ TEST(KMeans, EmptyCentresAreReseededAsLloydsIterationDoes) {
   std::vector<Centre> seeds(8, Centre{5, 5, 5});
   seeds[0] = {0, 0, 0};
   const KMeansResult want = lloyd(colours, seeds, {}, 20);
-  const KMeansResult got = kmeans(colours, seeds, {}, 20, 2);
+  const KMeansResult got = kmeans(colours, seeds, {}, 20, 0.0, 2);
   ASSERT_EQ(got.iterations, want.iterations);
   for (std::size_t j = 0; j < seeds.size(); ++j)
     for (int a = 0; a < 3; ++a) ASSERT_EQ(got.centres[j][a], want.centres[j][a]) << j;

@@ -21,17 +21,15 @@
 //   MedianCut, each iteration assigns every colour to its nearest centre
 //   (exact: Hamerly's bounds skip only the searches whose answer they prove,
 //   and the rest go through a k-d tree) and moves each centre to the
-//   weighted mean of its colours, until no assignment changes or
-//   `max_iterations`; a centre left with no colours is moved to the colour
-//   farthest from its centre. An image of many colours (a photograph's
-//   sensor noise makes most of its pixels distinct) is first merged into
-//   cells of 4×4×4 codes, each a colour at the weighted mean of its colours'
-//   coordinates with their pixels' weight, when that leaves at least eight
-//   cells a centre and at most half the colours: a cell is about 1.5 % of
-//   the RGB cube a side, small beside a centre's region. On the 1024² test
-//   photograph of scripts/bench-cli.sh (800 000 distinct colours, 75 000
-//   cells) the mean CIEDE2000 of the 256-colour result is 3.510 with cells
-//   and 3.507 without.
+//   weighted mean of its colours, until no assignment changes, an iteration
+//   gains less than `min_improvement`, or `max_iterations`; a centre left with no colours is moved
+//   to the colour farthest from its centre. An image of many colours (a photograph's sensor noise
+//   makes most of its pixels distinct) is first merged into cells of 4×4×4 codes, each a colour at
+//   the weighted mean of its colours' coordinates with their pixels' weight, when that leaves at
+//   least eight cells a centre and at most half the colours: a cell is about 1.5 % of the RGB cube
+//   a side, small beside a centre's region. On the 1024² test photograph of scripts/bench-cli.sh
+//   (800 000 distinct colours, 75 000 cells) the mean CIEDE2000 of the 256-colour result is 3.510
+//   with cells and 3.507 without.
 // A mean is taken back to RGB by the inverse of the matching space's
 // conversion, clamped to the RGB cube, rounded to 8-bit codes.
 //
@@ -61,6 +59,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -82,12 +81,24 @@ struct QuantiseOptions {
   MatchSpace space = MatchSpace::OKLab;
   std::vector<Rgba8> fixed;  // must be in the palette
   int max_iterations = 24;   // KMeans
+  // KMeans also stops when an iteration lowers the pixel-weighted squared
+  // error in the matching space by less than this fraction of it (0: only
+  // Lloyd's rule and max_iterations). The error falls by under 0.1 % an
+  // iteration long before the CIEDE2000 of the result stops moving: on the
+  // 1024² test photograph of scripts/bench-cli.sh, 0.001 leaves the mean
+  // CIEDE2000 at 3.511 (256 colours) and 8.624 (16) against 3.510 and 8.629
+  // for all 24 iterations.
+  double min_improvement = 1e-3;
   // Workers for the k-means assignment and the quality report (0: every
   // core, 1: the calling thread); the result is the same for every count.
   unsigned threads = 0;
   // Whether to measure the quality report (a CIEDE2000 for every distinct
   // colour of the image); when false, its three figures are NaN.
   bool report_quality = true;
+  // Whether to map the image onto the palette too (Quantisation::mapped):
+  // the same pixels as map_to_palette, from the colours already counted
+  // rather than a search of every pixel.
+  bool map_image = false;
 };
 
 struct QuantiseQuality {
@@ -101,9 +112,9 @@ struct QuantiseQuality {
 struct Quantisation {
   Palette palette;
   QuantiseQuality quality;
-  // The search the quality report mapped the image's colours with: handing
-  // it to map_to_palette reuses its filled 8-bit table.
-  NearestColour nearest;
+  // With QuantiseOptions::map_image: the image as map_to_palette maps it
+  // (INDEXED8, the palette and the image's RGB space set).
+  std::optional<Image> mapped;
 };
 
 Result<Quantisation> quantise(ConstImageView image, const QuantiseOptions& options = {});
@@ -114,9 +125,5 @@ Result<Quantisation> quantise(ConstImageView image, const QuantiseOptions& optio
 // thread), sharing one NearestColour; the result does not depend on it.
 Result<Image> map_to_palette(ConstImageView image, const Palette& palette,
                              MatchSpace match = MatchSpace::OKLab, unsigned threads = 0);
-// The same with a search already built for the palette, in the image's RGB
-// space (e.g. Quantisation::nearest, whose table the quality report filled).
-Result<Image> map_to_palette(ConstImageView image, const Palette& palette,
-                             const NearestColour& nearest, unsigned threads = 0);
 
 }  // namespace colourconv::fb
