@@ -1,6 +1,7 @@
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp @ONLY)
 add_executable(colourconv
   arguments.cpp
+  compare_command.cpp
   composite_command.cpp
   convert_command.cpp
   delta_e_command.cpp

@@ -53,6 +53,7 @@ Command delta_e_command();
 Command gamut_command();
 Command image_command();
 Command composite_command();
+Command compare_command();
 
 // Options shared by the commands that print numbers.
 void add_output_options(CLI::App& app, OutputOptions& options);

@@ -123,8 +123,9 @@ int run(const Options& o) {
   take(file_type_by_extension(out_name), out_name);
 
   std::optional<ImageFile> fg;
-  if (!with_colour) fg = take(read_image(o.files[0]), o.files[0]);
-  ImageFile bg = take(read_image(bg_name), bg_name);
+  // read_image names the file in its messages.
+  if (!with_colour) fg = take(read_image(o.files[0]));
+  ImageFile bg = take(read_image(bg_name));
   for (const ImageFile* f : {fg ? &*fg : nullptr, &bg})
     if (f)
       for (const std::string& note : f->notes)

@@ -13,9 +13,9 @@ namespace colourconv::cli {
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
-      convert_command(), spectrum_command(),  describe_command(),
-      matrix_command(),  delta_e_command(),   gamut_command(),
-      image_command(),   composite_command(), list_command()};
+      convert_command(), spectrum_command(), describe_command(), matrix_command(),
+      delta_e_command(), gamut_command(),    image_command(),    composite_command(),
+      compare_command(), list_command()};
   return all;
 }
 

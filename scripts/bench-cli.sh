@@ -387,20 +387,19 @@ for id in "${ids[@]}"; do
 done
 
 # ---- quality of the 256-colour quantisation --------------------------------------------------
+# Each tool's last timed output scored against the original by `colourconv compare` (CIEDE2000,
+# the figure colourconv's --json reports for its own result), with ImageMagick's RMSE beside it.
 quality=()
 if [[ " ${selected[*]} " == *' quantise-256 '* ]]; then
-  if runnable quantise-256/colourconv &&
-    "$cc" image "$i/p1024.png" "$o/q-cc-json.png" --palette 256 --json >"$tmp/log/q.json" 2>&1; then
-    de=$(grep -o '"mean_delta_e_2000": *[-0-9.eE+]*' "$tmp/log/q.json" | head -n1 | sed 's/.*: *//')
-    quality+=("colourconv --palette 256: mean CIEDE2000 ${de:-not reported by --json} (its own --json)")
-  fi
-  quality+=("colourconv cannot score another tool's output (no compare option in 'image --help'), so the anchors' CIEDE2000 is not shown; ImageMagick's RMSE against the original is the common yardstick:")
+  quality+=("256-colour quantisation of p1024.png, each result against the original (colourconv compare; ImageMagick compare -metric RMSE):")
   for l in colourconv imagemagick pngquant; do
     id=quantise-256/$l
     if ! runnable "$id" || [[ ! -e ${c_out[$id]} ]]; then continue; fi
+    de=$("$cc" compare "$i/p1024.png" "${c_out[$id]}" --precision 4 2>&1 |
+      awk '/^mean_delta_e_2000/ { m = $2 } /^p95_delta_e_2000/ { p = $2 } END { print m " (p95 " p ")" }')
     rmse=$("$im_compare" -metric RMSE "$i/p1024.png" "${c_out[$id]}" null: 2>&1 || true)
     rmse=${rmse##*(} rmse=${rmse%)}
-    quality+=("  $l: RMSE $rmse (of full scale)")
+    quality+=("  $l: mean CIEDE2000 $de, RMSE $rmse (of full scale)")
   done
 fi
 
