@@ -470,7 +470,7 @@ TEST_F(Cli, ListNamesEverything) {
   EXPECT_EQ(j["illuminants"].get<std::vector<std::string>>(), illuminants);
   EXPECT_EQ(j["commands"].get<std::vector<std::string>>(),
             (std::vector<std::string>{"convert", "spectrum", "describe", "matrix", "delta-e",
-                                      "gamut", "image", "composite", "list"}));
+                                      "gamut", "image", "composite", "compare", "list"}));
   for (const char* method : {"threshold", "bayer8", "blue-noise", "halftone", "screen",
                              "floyd-steinberg", "jarvis-judice-ninke", "stucki", "atkinson",
                              "burkes", "sierra", "sierra-two-row", "sierra-lite"})

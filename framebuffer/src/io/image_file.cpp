@@ -610,8 +610,9 @@ Result<ImageWriter> ImageWriter::create(const std::filesystem::path& path, std::
   if (!temp) return temp.error();
   s->temp.emplace(std::move(*temp));
   if (type == FileType::PNG) {
-    Result<std::unique_ptr<io_detail::PngRowWriter>> png = io_detail::PngRowWriter::create(
-        s->temp->path(), path, width, height, *target, s->stored.palette.get(), png_tag);
+    Result<std::unique_ptr<io_detail::PngRowWriter>> png =
+        io_detail::PngRowWriter::create(s->temp->path(), path, width, height, *target,
+                                        s->stored.palette.get(), png_tag, options.convert.threads);
     if (!png) return png.error();
     s->png = std::move(*png);
   } else {

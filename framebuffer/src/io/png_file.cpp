@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "io/atomic_file.hpp"
+#include "io/png_idat.hpp"
 
 // libpng reports errors by longjmp. Every function below that calls setjmp
 // holds only trivially destructible locals, and all C++ objects live in the
@@ -156,15 +157,14 @@ bool write_header(png_structp png, png_infop info, const WriteArgs* a) {
   return true;
 }
 
-bool write_some_rows(png_structp png, png_bytepp rows, png_uint_32 count) {
+// The image data is made by PngIdatEncoder and written as IDAT chunks; the
+// file then ends with IEND (no chunk follows the data: png_write_end would
+// write only IEND, and refuses to when libpng has not made the IDATs itself).
+bool write_chunks(png_structp png, const std::vector<std::vector<std::uint8_t>>& idat, bool end) {
   if (setjmp(png_jmpbuf(png))) return false;
-  png_write_rows(png, rows, count);
-  return true;
-}
-
-bool write_end(png_structp png, png_infop info) {
-  if (setjmp(png_jmpbuf(png))) return false;
-  png_write_end(png, info);
+  for (const std::vector<std::uint8_t>& data : idat)
+    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), data.data(), data.size());
+  if (end) png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
   return true;
 }
 
@@ -388,7 +388,7 @@ struct PngRowWriter::State {
   PngMessages messages;
   PngWriter writer{&messages};
   std::size_t width = 0, height = 0, written = 0;
-  std::vector<png_bytep> pointers;
+  std::optional<PngIdatEncoder> idat;
 };
 
 PngRowWriter::PngRowWriter(std::unique_ptr<State> state) : state_(std::move(state)) {}
@@ -398,7 +398,8 @@ Result<std::unique_ptr<PngRowWriter>> PngRowWriter::create(const std::filesystem
                                                            const std::filesystem::path& name,
                                                            std::size_t width, std::size_t height,
                                                            const PixelFormat& f, const Palette* p,
-                                                           const PngColourTag& tag) {
+                                                           const PngColourTag& tag,
+                                                           unsigned threads) {
   using namespace formats;
   int colour_type = 0, bit_depth = 0;
   if (f == GREY1 || f == GREY2 || f == GREY4 || f == GREY8 || f == GREY16)
@@ -448,6 +449,11 @@ Result<std::unique_ptr<PngRowWriter>> PngRowWriter::create(const std::filesystem
                        trans_size};
   if (!write_header(state->writer.png(), state->writer.info(), &args))
     return Error{prefix(name) + "cannot write the PNG (libpng: " + state->messages.error + ")"};
+  // libpng's default filtering: none for palettes and bit depths below 8.
+  const std::size_t bits = f.bits_per_pixel;
+  state->idat.emplace((width * bits + 7) / 8, bits / 8, height,
+                      colour_type != PNG_COLOR_TYPE_PALETTE && bit_depth >= 8, bit_depth == 16,
+                      threads);
   return std::unique_ptr<PngRowWriter>(new PngRowWriter(std::move(state)));
 }
 
@@ -456,12 +462,11 @@ Result<bool> PngRowWriter::write_rows(const ConstImageView& rows) {
   const std::size_t n = rows.height();
   if (s.written + n > s.height || rows.width() != s.width)
     return Error{prefix(s.name) + "rows given beyond the image"};
-  s.pointers.resize(n);
-  for (std::size_t y = 0; y < n; ++y)
-    s.pointers[y] = reinterpret_cast<png_bytep>(const_cast<std::byte*>(rows.row(y)));
-  if (!write_some_rows(s.writer.png(), s.pointers.data(), static_cast<png_uint_32>(n)))
-    return Error{prefix(s.name) + "cannot write the PNG (libpng: " + s.messages.error + ")"};
+  for (std::size_t y = 0; y < n; ++y) s.idat->add_row(rows.row(y));
+  if (s.idat->failed()) return Error{prefix(s.name) + "cannot compress the PNG (out of memory)"};
   s.written += n;
+  if (!write_chunks(s.writer.png(), s.idat->output(), s.written == s.height))
+    return Error{prefix(s.name) + "cannot write the PNG (libpng: " + s.messages.error + ")"};
   return true;
 }
 
@@ -470,8 +475,6 @@ Result<bool> PngRowWriter::finish() {
   if (s.written != s.height)
     return Error{prefix(s.name) + "the PNG ended after " + std::to_string(s.written) + " of " +
                  std::to_string(s.height) + " rows"};
-  if (!write_end(s.writer.png(), s.writer.info()))
-    return Error{prefix(s.name) + "cannot write the PNG (libpng: " + s.messages.error + ")"};
   if (std::fclose(s.file.release()) != 0)
     return Error{prefix(s.name) + "write error: " + system_error_text(errno)};
   return true;
@@ -480,7 +483,7 @@ Result<bool> PngRowWriter::finish() {
 Result<bool> write_png(const std::filesystem::path& file_path, const std::filesystem::path& name,
                        const ConstImageView& image, const PngColourTag& tag) {
   Result<std::unique_ptr<PngRowWriter>> writer = PngRowWriter::create(
-      file_path, name, image.width(), image.height(), image.format(), image.palette(), tag);
+      file_path, name, image.width(), image.height(), image.format(), image.palette(), tag, 0);
   if (!writer) return writer.error();
   if (Result<bool> ok = (*writer)->write_rows(image); !ok) return ok.error();
   return (*writer)->finish();

@@ -108,12 +108,13 @@ class PngRowWriter {
                                                       std::size_t width, std::size_t height,
                                                       const PixelFormat& format,
                                                       const Palette* palette,
-                                                      const PngColourTag& tag);
+                                                      const PngColourTag& tag, unsigned threads);
   ~PngRowWriter();
   PngRowWriter(const PngRowWriter&) = delete;
   PngRowWriter& operator=(const PngRowWriter&) = delete;
 
-  // The next rows, in order.
+  // The next rows, in order; the image data is compressed on `threads`
+  // workers (0: every core; png_idat.hpp), the same bytes for every count.
   Result<bool> write_rows(const ConstImageView& rows);
   // After the last row: the end of the file, flushed and closed.
   Result<bool> finish();

@@ -1,0 +1,247 @@
+#include "io/png_idat.hpp"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <optional>
+#include <utility>
+
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
+
+#include "colourconv/fb/pipeline.hpp"
+
+namespace colourconv::fb::io_detail {
+namespace {
+
+constexpr std::size_t kSegmentBytes = std::size_t{256} << 10;
+constexpr std::size_t kWindow = std::size_t{32} << 10;  // deflate's window, the dictionary
+constexpr int kLevel = 6;                               // libpng's default (Z_DEFAULT_COMPRESSION)
+
+enum Filter : std::uint8_t { None = 0, Sub = 1, Up = 2, Average = 3, Paeth = 4 };
+
+// libpng's measure of a filtered row: each byte as a signed value, |v| summed.
+std::uint64_t signed_sum(const std::uint8_t* v, std::size_t n) noexcept {
+  std::uint64_t sum = 0;
+  for (std::size_t i = 0; i < n; ++i) sum += v[i] < 128 ? v[i] : 256u - v[i];
+  return sum;
+}
+
+void append_be32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(v >> shift));
+}
+
+// libpng's choice of filter for one row (the header says which), written
+// to out[0] (the filter type) and out[1 … n].
+void filter_row(const std::uint8_t* b, const std::uint8_t* x, std::uint8_t* out, std::size_t n,
+                std::size_t bpp, bool adaptive, std::vector<std::uint8_t> (&trial)[5]) {
+  if (!adaptive) {
+    out[0] = None;
+    std::memcpy(out + 1, x, n);
+    return;
+  }
+  // All four predictions in one pass, without branches, so that the
+  // compiler can vectorise it; Paeth's choice (§9.4) by the distances
+  // |b − c|, |a − c| and |a + b − 2c| of a + b − c to a, b and c.
+  std::uint8_t* sub = trial[Sub].data();
+  std::uint8_t* up = trial[Up].data();
+  std::uint8_t* avg = trial[Average].data();
+  std::uint8_t* pae = trial[Paeth].data();
+  for (std::size_t i = 0; i < bpp && i < n; ++i) {  // a = c = 0 at the left edge
+    sub[i] = x[i];
+    up[i] = static_cast<std::uint8_t>(x[i] - b[i]);
+    avg[i] = static_cast<std::uint8_t>(x[i] - (b[i] >> 1));
+    pae[i] = static_cast<std::uint8_t>(x[i] - b[i]);  // the predictor is b when a = c = 0
+  }
+  for (std::size_t i = bpp; i < n; ++i) {
+    const int a = x[i - bpp], up_i = b[i], c = b[i - bpp];
+    sub[i] = static_cast<std::uint8_t>(x[i] - a);
+    up[i] = static_cast<std::uint8_t>(x[i] - up_i);
+    avg[i] = static_cast<std::uint8_t>(x[i] - ((a + up_i) >> 1));
+    const int pa = std::abs(up_i - c), pb = std::abs(a - c), pc = std::abs(a + up_i - 2 * c);
+    const int predictor = pa <= pb && pa <= pc ? a : pb <= pc ? up_i : c;
+    pae[i] = static_cast<std::uint8_t>(x[i] - predictor);
+  }
+  Filter best = None;
+  std::uint64_t least = signed_sum(x, n);
+  for (Filter f : {Sub, Up, Average, Paeth}) {
+    const std::uint64_t sum = signed_sum(trial[f].data(), n);
+    if (sum < least) least = sum, best = f;
+  }
+  out[0] = best;
+  std::memcpy(out + 1, best == None ? x : trial[best].data(), n);
+}
+
+}  // namespace
+
+struct PngIdatEncoder::Segment {
+  // The row before the dictionary's rows (zeros before the image), the
+  // dictionary's rows, then the segment's own rows, unfiltered.
+  std::vector<std::uint8_t> raw;
+  std::size_t dictionary = 0, rows = 0;
+  bool last = false;
+  // Made by the task:
+  std::vector<std::uint8_t> compressed;
+  std::size_t filtered_bytes = 0;
+  std::uint32_t adler = 1;
+  bool ok = false;
+  std::atomic<bool> done{false};
+  tbb::task_group task;  // runs run() when there are workers
+
+  // Filters the rows, takes the dictionary from the first `dictionary` of
+  // them, and deflates the rest.
+  void run(std::size_t n, std::size_t bpp, bool adaptive) {
+    const std::size_t stride = n + 1, all = dictionary + rows;
+    std::vector<std::uint8_t> filtered(all * stride);
+    std::vector<std::uint8_t> trial[5];
+    if (adaptive)
+      for (std::vector<std::uint8_t>& t : trial) t.resize(n);
+    for (std::size_t r = 0; r < all; ++r)
+      filter_row(raw.data() + r * n, raw.data() + (r + 1) * n, filtered.data() + r * stride, n, bpp,
+                 adaptive, trial);
+    raw = {};
+    const std::uint8_t* input = filtered.data() + dictionary * stride;
+    filtered_bytes = rows * stride;
+    const std::size_t dictionary_bytes = std::min(dictionary * stride, kWindow);
+    adler = static_cast<std::uint32_t>(adler32_z(1, input, filtered_bytes));
+    z_stream z{};
+    if (deflateInit2(&z, kLevel, Z_DEFLATED, -15, 8, adaptive ? Z_FILTERED : Z_DEFAULT_STRATEGY) !=
+        Z_OK)
+      return;
+    ok = dictionary_bytes == 0 || deflateSetDictionary(&z, input - dictionary_bytes,
+                                                       static_cast<uInt>(dictionary_bytes)) == Z_OK;
+    compressed.resize(deflateBound(&z, filtered_bytes) + 64);
+    z.next_in = const_cast<std::uint8_t*>(input);
+    z.avail_in = static_cast<uInt>(filtered_bytes);
+    while (ok) {
+      z.next_out = compressed.data() + z.total_out;
+      z.avail_out = static_cast<uInt>(compressed.size() - z.total_out);
+      const int rc = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
+      if (rc == Z_STREAM_END || (!last && rc == Z_OK && z.avail_in == 0 && z.avail_out > 0)) break;
+      if (rc != Z_OK && rc != Z_BUF_ERROR) ok = false;
+      if (ok) compressed.resize(compressed.size() * 2);
+    }
+    compressed.resize(ok ? z.total_out : 0);
+    deflateEnd(&z);
+  }
+};
+
+// Where the tasks run: the caller's own arena when it is no wider than the
+// workers asked for (inside a pixel pipeline's arena the tasks then share
+// its threads rather than wait for threads of their own), else an arena of
+// that many workers.
+struct PngIdatEncoder::Tasks {
+  explicit Tasks(int workers) {
+    if (tbb::this_task_arena::max_concurrency() > workers) arena.emplace(workers);
+  }
+  template <class F>
+  void execute(F&& f) {
+    if (arena)
+      arena->execute(std::forward<F>(f));
+    else
+      f();
+  }
+  std::optional<tbb::task_arena> arena;
+};
+
+PngIdatEncoder::PngIdatEncoder(std::size_t row_bytes, std::size_t pixel_bytes, std::size_t height,
+                               bool adaptive_filters, bool swap16, unsigned threads)
+    : row_bytes_(row_bytes),
+      pixel_bytes_(std::max<std::size_t>(pixel_bytes, 1)),
+      height_(height),
+      adaptive_(adaptive_filters),
+      swap16_(swap16),
+      workers_(resolve_threads(threads)),
+      rows_per_segment_(std::max<std::size_t>(1, kSegmentBytes / (row_bytes + 1))),
+      dictionary_rows_((kWindow + row_bytes) / (row_bytes + 1)) {
+  // An arena no wider than the machine (oneTBB warns about wider ones); the
+  // bytes do not depend on its width.
+  const int width = std::min(static_cast<int>(workers_), tbb::this_task_arena::max_concurrency());
+  if (width > 1) tasks_ = std::make_unique<Tasks>(width);
+}
+
+PngIdatEncoder::~PngIdatEncoder() {
+  if (tasks_)
+    for (std::unique_ptr<Segment>& s : flight_) tasks_->execute([&] { s->task.wait(); });
+}
+
+void PngIdatEncoder::add_row(const std::byte* row) {
+  if (!open_) {
+    open_ = std::make_unique<Segment>();
+    open_->raw.assign(row_bytes_, 0);  // the row before the first
+  }
+  Segment& s = *open_;
+  const std::size_t at = s.raw.size();
+  s.raw.resize(at + row_bytes_);
+  const auto* x = reinterpret_cast<const std::uint8_t*>(row);
+  if (swap16_)
+    for (std::size_t i = 0; i + 1 < row_bytes_; i += 2)
+      s.raw[at + i] = x[i + 1], s.raw[at + i + 1] = x[i];
+  else
+    std::memcpy(s.raw.data() + at, x, row_bytes_);
+  ++s.rows, ++rows_in_;
+  if (s.rows == rows_per_segment_ || rows_in_ == height_) close_segment();
+}
+
+void PngIdatEncoder::close_segment() {
+  std::unique_ptr<Segment> closed = std::move(open_);
+  closed->last = rows_in_ == height_;
+  if (!closed->last) {
+    // The next segment starts with this one's last rows: its dictionary's
+    // rows and the row before them.
+    open_ = std::make_unique<Segment>();
+    open_->dictionary = std::min(dictionary_rows_, rows_in_);
+    const std::size_t bytes = (open_->dictionary + 1) * row_bytes_;
+    open_->raw.assign(closed->raw.end() - static_cast<std::ptrdiff_t>(bytes), closed->raw.end());
+  }
+  Segment* s = closed.get();
+  flight_.push_back(std::move(closed));
+  const std::size_t n = row_bytes_, bpp = pixel_bytes_;
+  const bool adaptive = adaptive_;
+  const auto task = [s, n, bpp, adaptive] {
+    s->run(n, bpp, adaptive);
+    s->done.store(true, std::memory_order_release);
+  };
+  if (tasks_)
+    tasks_->execute([&] { s->task.run(task); });
+  else
+    task();
+  collect(flight_.size() >= 2 * std::size_t{workers_});
+}
+
+// Moves the finished segments at the front to ready_; with `wait`, waits for
+// the oldest first (after the last row, for all of them).
+void PngIdatEncoder::collect(bool wait) {
+  const bool all = rows_in_ == height_;
+  while (!flight_.empty()) {
+    Segment& front = *flight_.front();
+    if (tasks_ && (wait || all) && !front.done.load(std::memory_order_acquire))
+      tasks_->execute([&] { front.task.wait(); });
+    if (!front.done.load(std::memory_order_acquire)) break;
+    Segment& s = front;
+    // Finished: the wait returns at once and lets the group be destroyed.
+    if (tasks_) tasks_->execute([&] { s.task.wait(); });
+    if (!s.ok) failed_ = true;
+    adler_ = static_cast<std::uint32_t>(
+        adler32_combine(adler_, s.adler, static_cast<z_off_t>(s.filtered_bytes)));
+    std::vector<std::uint8_t> bytes;
+    if (!header_written_) {
+      bytes = {0x78, 0x9C};  // deflate, 32 KiB window, default level (RFC 1950 §2.2)
+      header_written_ = true;
+    }
+    bytes.insert(bytes.end(), s.compressed.begin(), s.compressed.end());
+    if (s.last) append_be32(bytes, adler_);
+    ready_.push_back(std::move(bytes));
+    flight_.pop_front();
+    wait = false;  // one segment waited for frees a worker
+  }
+}
+
+std::vector<std::vector<std::uint8_t>> PngIdatEncoder::output() {
+  collect(rows_in_ == height_);
+  return std::exchange(ready_, {});
+}
+
+}  // namespace colourconv::fb::io_detail
