@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -122,10 +123,17 @@ int run(const Options& o) {
   const std::string& out_name = o.files.back();
   take(file_type_by_extension(out_name), out_name);
 
+  // The two files are decoded at once, FG on a thread of its own (decoding
+  // is serial within a file) unless --threads 1; read_image names the file
+  // in its messages.
   std::optional<ImageFile> fg;
-  // read_image names the file in its messages.
-  if (!with_colour) fg = take(read_image(o.files[0]));
-  ImageFile bg = take(read_image(bg_name));
+  std::future<Result<ImageFile>> fg_read;
+  if (!with_colour)
+    fg_read = std::async(o.threads == 1 ? std::launch::deferred : std::launch::async,
+                         [&] { return read_image(o.files[0]); });
+  Result<ImageFile> bg_read = read_image(bg_name);
+  if (fg_read.valid()) fg = take(fg_read.get());
+  ImageFile bg = take(std::move(bg_read));
   for (const ImageFile* f : {fg ? &*fg : nullptr, &bg})
     if (f)
       for (const std::string& note : f->notes)

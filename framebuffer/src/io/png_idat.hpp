@@ -57,7 +57,9 @@ class PngIdatEncoder {
 
  private:
   struct Tasks;
+  std::unique_ptr<Segment> new_segment();
   void close_segment();
+  void compress(Segment& s) const;
   void collect(bool wait);
 
   std::size_t row_bytes_, pixel_bytes_, height_;
@@ -67,6 +69,7 @@ class PngIdatEncoder {
   std::size_t rows_in_ = 0;
   std::unique_ptr<Segment> open_;                // being filled
   std::deque<std::unique_ptr<Segment>> flight_;  // started, in stream order
+  std::vector<std::unique_ptr<Segment>> spare_;  // done with, for their buffers
   std::unique_ptr<Tasks> tasks_;
   std::vector<std::vector<std::uint8_t>> ready_;
   std::uint32_t adler_ = 1;  // of every filtered byte collected so far
