@@ -3,17 +3,19 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <future>
 #include <optional>
 #include <string>
+#include <thread>
 #include <tuple>
 
 #include "arguments.hpp"
 #include "colourconv/fb/composite.hpp"
 #include "colourconv/fb/io/image_file.hpp"
+#include "colourconv/fb/io/image_stream.hpp"
 #include "command.hpp"
 
 namespace colourconv::cli {
@@ -123,36 +125,118 @@ int run(const Options& o) {
   const std::string& out_name = o.files.back();
   take(file_type_by_extension(out_name), out_name);
 
-  // The two files are decoded at once, FG on a thread of its own (decoding
-  // is serial within a file) unless --threads 1; read_image names the file
-  // in its messages.
-  std::optional<ImageFile> fg;
-  std::future<Result<ImageFile>> fg_read;
-  if (!with_colour)
-    fg_read = std::async(o.threads == 1 ? std::launch::deferred : std::launch::async,
-                         [&] { return read_image(o.files[0]); });
-  Result<ImageFile> bg_read = read_image(bg_name);
-  if (fg_read.valid()) fg = take(fg_read.get());
-  ImageFile bg = take(std::move(bg_read));
-  for (const ImageFile* f : {fg ? &*fg : nullptr, &bg})
-    if (f)
-      for (const std::string& note : f->notes)
-        fmt::print(stderr, "colourconv: {}: {}\n", f == &bg ? bg_name : o.files[0], note);
+  // FG is decoded on a thread of its own (decoding is serial within a file),
+  // strip by strip, while BG streams through below: a strip of BG waits only
+  // for the rows of FG it covers. With --threads 1, FG is read first.
+  std::optional<ImageReader> fg_reader;
+  Image fg_image;
+  if (!with_colour) {
+    fg_reader.emplace(take(ImageReader::open(o.files[0])));  // the reader names the file
+    const ImageDescription& d = fg_reader->description();
+    fg_image = take(Image::make(fg_reader->width(), fg_reader->height(), d.format));
+    fg_image.set_space(d.space);
+    if (d.palette) fg_image.set_palette(*d.palette);
+    for (const std::string& note : fg_reader->notes())
+      fmt::print(stderr, "colourconv: {}: {}\n", o.files[0], note);
+  }
+  std::atomic<std::size_t> fg_rows_read{0};
+  std::optional<Error> fg_failure;
+  const auto read_fg = [&] {
+    const std::size_t fh = fg_image.height(), strip = 64;
+    for (std::size_t y0 = 0; y0 < fh; y0 += strip) {
+      const std::size_t n = std::min(strip, fh - y0);
+      Result<ImageView> rows = fg_image.view().crop(0, y0, fg_image.width(), n);
+      Result<bool> ok = rows ? fg_reader->read_rows(*rows) : Result<bool>(rows.error());
+      if (!ok) {
+        fg_failure = ok.error();
+        fg_rows_read.store(SIZE_MAX, std::memory_order_release);  // wakes the waiter
+        fg_rows_read.notify_all();
+        return;
+      }
+      fg_rows_read.store(y0 + n, std::memory_order_release);
+      fg_rows_read.notify_all();
+    }
+  };
+  std::thread fg_thread;
+  if (fg_reader) {
+    if (o.threads == 1)
+      read_fg();
+    else
+      fg_thread = std::thread(read_fg);
+  }
+  struct Join {
+    std::thread& t;
+    ~Join() {
+      if (t.joinable()) t.join();
+    }
+  } join_fg{fg_thread};
+  // FG's rows [0, rows) decoded, or its error.
+  const auto wait_for_fg = [&](std::size_t rows) {
+    for (std::size_t got = fg_rows_read.load(std::memory_order_acquire); got < rows;
+         got = fg_rows_read.load(std::memory_order_acquire))
+      fg_rows_read.wait(got, std::memory_order_acquire);
+    if (fg_rows_read.load(std::memory_order_acquire) == SIZE_MAX)
+      throw InputError(fg_failure->message);
+  };
+  ImageReader bg = take(ImageReader::open(bg_name));
+  for (const std::string& note : bg.notes())
+    fmt::print(stderr, "colourconv: {}: {}\n", bg_name, note);
+  const bool with_fg = fg_reader.has_value();
 
   Report report;
-  if (fg)
-    describe(report, "fg_", std::as_const(fg->image).view(), o.files[0]);
+  if (with_fg)
+    describe(report, "fg_", std::as_const(fg_image).view(), o.files[0]);
   else
     report.numbers("colour", {colour->r, colour->g, colour->b, colour->a});
-  describe(report, "bg_", std::as_const(bg.image).view(), bg_name);
+  const ImageDescription bg_description = bg.description();
+  const std::size_t w = bg.width(), h = bg.height();
+  report.text("bg_file", bg_name);
+  report.text("bg_format", std::string(bg_description.format.name));
+  report.counts("bg_size", {w, h});
+  report.text("bg_space", bg_description.space.name);
 
-  const CompositeReport done =
-      fg ? take(composite(std::as_const(fg->image).view(), bg.image.view(), options))
-         : take(composite(*colour, bg.image.view(), options));
+  const Compositor compositor =
+      with_fg
+          ? take(Compositor::make(std::as_const(fg_image).view(), bg_description, w, h, options))
+          : take(Compositor::make(*colour, bg_description, w, h, options));
+  // The FG rows that BG rows [0, end) cover: [0, end − y) clamped.
+  const auto fg_rows_for = [&](std::size_t end) -> std::size_t {
+    if (!with_fg) return 0;
+    const std::ptrdiff_t last = static_cast<std::ptrdiff_t>(end) - options.y;
+    return static_cast<std::size_t>(
+        std::clamp<std::ptrdiff_t>(last, 0, static_cast<std::ptrdiff_t>(fg_image.height())));
+  };
+  const CompositeReport& done = compositor.report();
 
-  WriteOptions w;
-  w.convert.threads = o.threads;
-  const WriteReport written = take(write_image(out_name, std::as_const(bg.image).view(), w));
+  WriteOptions write_options;
+  write_options.convert.threads = o.threads;
+  ImageWriter out = take(ImageWriter::create(out_name, w, h, bg_description, write_options));
+  WriteReport written;
+  if (out.stored().format == bg_description.format &&
+      same_encoding(out.stored().space, bg_description.space)) {
+    // The file holds BG's pixels as they are: BG streams through by strips
+    // (read, composited, compressed while the next strip is read).
+    const std::size_t row = row_bytes(bg_description.format, w);
+    const std::size_t rows = std::clamp<std::size_t>((std::size_t{4} << 20) / row, 1, 256);
+    Image strip = take(Image::make(w, std::min(rows, h), bg_description.format));
+    strip.set_space(bg_description.space);
+    if (bg_description.palette) strip.set_palette(*bg_description.palette);
+    for (std::size_t y0 = 0; y0 < h; y0 += rows) {
+      const std::size_t n = std::min(rows, h - y0);
+      const ImageView v = n == strip.height() ? strip.view() : take(strip.view().crop(0, 0, w, n));
+      take(bg.read_rows(v));
+      wait_for_fg(fg_rows_for(y0 + n));
+      take(compositor.run(v, y0));
+      take(out.write_rows(v));
+    }
+    written = take(out.finish());
+  } else {
+    // The file stores another format (write_image converts): the whole image.
+    Image whole = take(bg.read_rest());
+    wait_for_fg(fg_rows_for(h));
+    take(compositor.run(whole.view(), 0));
+    written = take(write_image(out_name, std::as_const(whole).view(), write_options));
+  }
 
   report.text("op", std::string(composite_operator_name(options.op)));
   report.numbers("offset", {static_cast<double>(options.x), static_cast<double>(options.y)});
@@ -165,7 +249,7 @@ int run(const Options& o) {
   }
   report.text("path", done.path);
   report.text("out_file", out_name);
-  report.text("out_format", std::string(bg.image.format().name));
+  report.text("out_format", std::string(bg_description.format.name));
   if (written.converted) report.text("stored_as", std::string(written.format.name));
   report.text("space_tag", written.space_tag);
   if (o.describe || o.output.json) report.write(stdout, o.output);

@@ -68,14 +68,14 @@ bool fits_8_bits(const PixelFormat& f) {
 // colour by its alpha on the way out, which would magnify the rounding of
 // 8-bit pre-multiplied values (up to 127.5/α codes: (120, α 1) over
 // transparent would come back (0, α 1)); those composite in float.
-bool straight_alpha(const ImageView& bg) {
-  const PixelFormat& f = bg.format();
+bool straight_alpha(const ImageDescription& bg) {
+  const PixelFormat& f = bg.format;
   return f.alpha == AlphaKind::Straight ||
-         (f.is_indexed() && bg.palette() && bg.palette()->has_alpha());
+         (f.is_indexed() && bg.palette && bg.palette->has_alpha());
 }
 
-bool eight_bit_working(const PixelFormat& fg, const ImageView& bg) {
-  return fits_8_bits(fg) && fits_8_bits(bg.format()) && !straight_alpha(bg);
+bool eight_bit_working(const PixelFormat& fg, const ImageDescription& bg) {
+  return fits_8_bits(fg) && fits_8_bits(bg.format) && !straight_alpha(bg);
 }
 
 // --- one-row views of part of a row --------------------------------------------
@@ -220,21 +220,25 @@ void copy_changed(const PixelFormat& f, const std::byte* from, std::byte* to, co
   }
 }
 
+// Composites the rows [first_row, first_row + rows.height()) of a
+// background (rows.row(0) is its row first_row) that fall in the area.
+using RowsRunner = std::function<Result<bool>(const ImageView& rows, std::size_t first_row)>;
+
+// The general path, its plans built once for every row of every call.
 template <typename T>
-Result<CompositeReport> general(const ForegroundRows<T>& fg_rows, ImageView bg,
-                                const CompositeReport& area, const CompositeOptions& o) {
-  const PixelFormat& bf = bg.format();
+Result<RowsRunner> general(ForegroundRows<T> fg_rows, const ImageDescription& bg,
+                           const CompositeReport& area, const CompositeOptions& o) {
+  const PixelFormat bf = bg.format;
   const bool bg_pre = bf.alpha == AlphaKind::Premultiplied;
   const PixelFormat& in_format = bg_pre ? Working<T>::pre : Working<T>::straight;
-  const TransferFunction* linear = o.domain == Domain::Linear ? &bg.space().transfer : nullptr;
+  const bool linear = o.domain == Domain::Linear;
   const Segment s = segment(bf, area.x, area.width);
-  // The plans into the working form and back, built once for every row.
-  const ImageDescription bg_end = ImageDescription::of(bg), working{in_format, bg.space(), nullptr};
-  Result<Pipeline> decode = Pipeline::make(bg_end, working, o.convert);
+  // The plans into the working form and back.
+  const ImageDescription working{in_format, bg.space, nullptr};
+  Result<Pipeline> decode = Pipeline::make(bg, working, o.convert);
   if (!decode) return decode.error();
-  Result<Pipeline> encode = Pipeline::make(working, bg_end, o.convert);
+  Result<Pipeline> encode = Pipeline::make(working, bg, o.convert);
   if (!encode) return encode.error();
-  const RunOptions one_thread{1, nullptr};
 
   // One row: false, and `error` set, where a conversion fails.
   struct Buffers {
@@ -242,19 +246,24 @@ Result<CompositeReport> general(const ForegroundRows<T>& fg_rows, ImageView bg,
     std::vector<std::byte> encoded;
     std::vector<bool> keep;
   };
-  const auto composite_one_row = [&](std::size_t y, Buffers& b) -> Result<bool> {
+  const auto composite_one_row = [=, decode = std::move(*decode), encode = std::move(*encode)](
+                                     std::byte* bg_row_bytes, std::size_t y,
+                                     Buffers& b) -> Result<bool> {
+    const RunOptions one_thread{1, nullptr};
+    const RgbSpace& space = bg.space;
+    const TransferFunction* tf = linear ? &space.transfer : nullptr;
     Result<bool> got = fg_rows(y, b.fg);
     if (!got) return got.error();
 
     Result<ConstImageView> bg_row =
-        row_view<const std::byte>(bg.row(y), bf, s, bg.space(), bg.palette());
+        row_view<const std::byte>(bg_row_bytes, bf, s, space, bg.palette.get());
     if (!bg_row) return bg_row.error();
     Result<ImageView> in_view =
-        row_view(as_bytes(b.in).data(), in_format, {0, 0, s.pixels}, bg.space(), nullptr);
+        row_view(as_bytes(b.in).data(), in_format, {0, 0, s.pixels}, space, nullptr);
     if (!in_view) return in_view.error();
-    Result<ConvertReport> decoded = convert(*decode, *bg_row, *in_view, one_thread);
+    Result<ConvertReport> decoded = convert(decode, *bg_row, *in_view, one_thread);
     if (!decoded) return decoded.error();
-    to_working(std::span<T>(b.in), bg_pre, linear);
+    to_working(std::span<T>(b.in), bg_pre, tf);
 
     b.out = b.in;
     composite_row(o.op, b.fg, std::span<T>(b.out).subspan(4 * s.first));
@@ -265,55 +274,57 @@ Result<CompositeReport> general(const ForegroundRows<T>& fg_rows, ImageView bg,
     }
     if (!any) return true;
 
-    from_working(std::span<T>(b.out), bg_pre, linear);
+    from_working(std::span<T>(b.out), bg_pre, tf);
     Result<ImageView> out_view =
-        row_view(as_bytes(b.out).data(), in_format, {0, 0, s.pixels}, bg.space(), nullptr);
+        row_view(as_bytes(b.out).data(), in_format, {0, 0, s.pixels}, space, nullptr);
     Result<ImageView> encoded_view =
-        row_view(b.encoded.data(), bf, {0, 0, s.pixels}, bg.space(), bg.palette());
+        row_view(b.encoded.data(), bf, {0, 0, s.pixels}, space, bg.palette.get());
     if (!out_view) return out_view.error();
     if (!encoded_view) return encoded_view.error();
-    Result<ConvertReport> written = convert(*encode, *out_view, *encoded_view, one_thread);
+    Result<ConvertReport> written = convert(encode, *out_view, *encoded_view, one_thread);
     if (!written) return written.error();
-    copy_changed(bf, b.encoded.data(), bg.row(y), s, b.keep);
+    copy_changed(bf, b.encoded.data(), bg_row_bytes, s, b.keep);
     return true;
   };
 
   // Rows are independent: strips of them run on the workers, and a failure
   // is reported for the first failing row, whatever the thread count.
-  const std::size_t rows_per_strip = detail::strip_rows(s.pixels);
-  const std::size_t strips = (area.height + rows_per_strip - 1) / rows_per_strip;
-  std::mutex failure_mutex;
-  std::optional<std::pair<std::size_t, Error>> failure;
-  detail::run_strips(strips, o.convert.threads, [&](std::size_t begin, std::size_t end) {
-    Buffers b{std::vector<T>(4 * area.width), std::vector<T>(4 * s.pixels),
-              std::vector<T>(4 * s.pixels), std::vector<std::byte>(row_bytes(bf, s.pixels)),
-              std::vector<bool>(s.pixels)};
-    const std::size_t first = area.y + begin * rows_per_strip,
-                      last = std::min(area.y + area.height, area.y + end * rows_per_strip);
-    for (std::size_t y = first; y < last; ++y) {
-      Result<bool> done = composite_one_row(y, b);
-      if (done) continue;
-      const std::lock_guard lock(failure_mutex);
-      if (!failure || y < failure->first) failure.emplace(y, done.error());
-      return;
-    }
+  return RowsRunner([=](const ImageView& rows, std::size_t first_row) -> Result<bool> {
+    const std::size_t y0 = std::max(area.y, first_row),
+                      y1 = std::min(area.y + area.height, first_row + rows.height());
+    if (y0 >= y1) return true;
+    const std::size_t rows_per_strip = detail::strip_rows(s.pixels);
+    const std::size_t strips = (y1 - y0 + rows_per_strip - 1) / rows_per_strip;
+    std::mutex failure_mutex;
+    std::optional<std::pair<std::size_t, Error>> failure;
+    detail::run_strips(strips, o.convert.threads, [&](std::size_t begin, std::size_t end) {
+      Buffers b{std::vector<T>(4 * area.width), std::vector<T>(4 * s.pixels),
+                std::vector<T>(4 * s.pixels), std::vector<std::byte>(row_bytes(bf, s.pixels)),
+                std::vector<bool>(s.pixels)};
+      const std::size_t first = y0 + begin * rows_per_strip,
+                        last = std::min(y1, y0 + end * rows_per_strip);
+      for (std::size_t y = first; y < last; ++y) {
+        Result<bool> done = composite_one_row(rows.row(y - first_row), y, b);
+        if (done) continue;
+        const std::lock_guard lock(failure_mutex);
+        if (!failure || y < failure->first) failure.emplace(y, done.error());
+        return;
+      }
+    });
+    if (failure) return failure->second;
+    return true;
   });
-  if (failure) return failure->second;
-  CompositeReport report = area;
-  report.path = std::string(Working<T>::name);
-  return report;
 }
 
 // The foreground image's rows in the working form: its pixels
 // [fx, fx + w) of row y − oy, converted into bg's space.
 template <typename T>
-ForegroundRows<T> image_rows(const ConstImageView& fg, const ImageView& bg, std::size_t fx,
+ForegroundRows<T> image_rows(const ConstImageView& fg, const RgbSpace& space, std::size_t fx,
                              std::size_t fy_minus_y0, std::size_t w, const CompositeOptions& o) {
   const PixelFormat& ff = fg.format();
   const bool fg_pre = ff.alpha == AlphaKind::Premultiplied;
   const Segment s = segment(ff, fx, w);
-  const TransferFunction* linear = o.domain == Domain::Linear ? &bg.space().transfer : nullptr;
-  const RgbSpace space = bg.space();
+  const bool linear = o.domain == Domain::Linear;
   const PixelFormat& working = fg_pre ? Working<T>::pre : Working<T>::straight;
   // Built once for every row; a failure is reported by the first row.
   Result<Pipeline> plan =
@@ -332,7 +343,7 @@ ForegroundRows<T> image_rows(const ConstImageView& fg, const ImageView& bg, std:
     Result<ConvertReport> done = convert(*plan, *fg_row, *view, {1, nullptr});
     if (!done) return done.error();
     const std::span<T> pixels = std::span<T>(buffer).subspan(4 * s.first);
-    to_working(pixels, fg_pre, linear);
+    to_working(pixels, fg_pre, linear ? &space.transfer : nullptr);
     apply_opacity(pixels, o.opacity);
     std::copy(pixels.begin(), pixels.end(), out.begin());
     return true;
@@ -340,13 +351,13 @@ ForegroundRows<T> image_rows(const ConstImageView& fg, const ImageView& bg, std:
 }
 
 template <typename T>
-ForegroundRows<T> colour_rows(const RgbaF& colour, const ImageView& bg, std::size_t w,
+ForegroundRows<T> colour_rows(const RgbaF& colour, const RgbSpace& space, std::size_t w,
                               const CompositeOptions& o) {
   std::array<T, 4> pixel;
   if constexpr (std::is_same_v<T, float>) {
     RgbaF c = colour;
     if (o.domain == Domain::Linear) {
-      const TransferFunction& tf = bg.space().transfer;
+      const TransferFunction& tf = space.transfer;
       c.r = static_cast<float>(tf.decode(c.r)), c.g = static_cast<float>(tf.decode(c.g)),
       c.b = static_cast<float>(tf.decode(c.b));
     }
@@ -447,55 +458,130 @@ void composite_row(CompositeOperator op, std::span<const std::uint8_t> fg,
 
 // --- images ------------------------------------------------------------------------
 
-Result<CompositeReport> composite(ConstImageView fg, ImageView bg, const CompositeOptions& o) {
-  if (!(o.opacity >= 0 && o.opacity <= 1)) return bad_opacity(o.opacity);
-  if (fg.width() == 0 || bg.width() == 0)
-    return Error{"composite needs two images, and one of them is empty"};
-  if (overlap_in_memory(fg, bg))
-    return Error{"the foreground and background images overlap in memory"};
-  const Span1D sx = overlap_1d(o.x, fg.width(), bg.width());
-  const Span1D sy = overlap_1d(o.y, fg.height(), bg.height());
-  CompositeReport area{"none", sx.bg_first, sy.bg_first, sx.length, sy.length};
-  if (sx.length == 0 || sy.length == 0) return CompositeReport{"none", 0, 0, 0, 0};
+struct Compositor::Impl {
+  CompositeReport report;
+  ImageDescription bg;
+  std::size_t width = 0, height = 0;
+  ConstImageView fg;  // empty for a colour
+  RowsRunner run;     // null when nothing overlaps
+};
 
-  const bool encoded = o.domain == Domain::Encoded || bg.space().transfer.is_linear();
+Result<Compositor> Compositor::make(ConstImageView fg, const ImageDescription& bg,
+                                    std::size_t bg_width, std::size_t bg_height,
+                                    const CompositeOptions& o) {
+  if (!(o.opacity >= 0 && o.opacity <= 1)) return bad_opacity(o.opacity);
+  if (fg.width() == 0 || bg_width == 0)
+    return Error{"composite needs two images, and one of them is empty"};
+  auto impl = std::make_shared<Impl>();
+  impl->bg = bg, impl->width = bg_width, impl->height = bg_height, impl->fg = fg;
+  const Span1D sx = overlap_1d(o.x, fg.width(), bg_width);
+  const Span1D sy = overlap_1d(o.y, fg.height(), bg_height);
+  impl->report = {"none", sx.bg_first, sy.bg_first, sx.length, sy.length};
+  if (sx.length == 0 || sy.length == 0) {
+    impl->report = {"none", 0, 0, 0, 0};
+    return Compositor(std::move(impl));
+  }
+  const bool encoded = o.domain == Domain::Encoded || bg.space.transfer.is_linear();
   if (o.fast_paths && o.op == CompositeOperator::SrcOver && o.opacity == 1 && encoded &&
-      same_encoding(fg.space(), bg.space())) {
-    if (const auto fast = detail::find_src_over_kernel(fg.format(), bg.format(), o.simd)) {
-      const std::size_t rows_per_strip = detail::strip_rows(sx.length);
-      const std::size_t strips = (sy.length + rows_per_strip - 1) / rows_per_strip;
-      detail::run_strips(strips, o.convert.threads, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t y = begin * rows_per_strip; y < std::min(sy.length, end * rows_per_strip);
-             ++y)
-          fast->kernel(fg.row(sy.fg_first + y) + 4 * sx.fg_first,
-                       bg.row(sy.bg_first + y) + 4 * sx.bg_first, sx.length);
-      });
-      area.path = fast->name;
-      return area;
+      same_encoding(fg.space(), bg.space)) {
+    if (const auto fast = detail::find_src_over_kernel(fg.format(), bg.format, o.simd)) {
+      const unsigned threads = o.convert.threads;
+      const auto kernel = fast->kernel;
+      impl->run = [fg, sx, sy, threads, kernel](const ImageView& rows,
+                                                std::size_t first_row) -> Result<bool> {
+        const std::size_t y0 = std::max(sy.bg_first, first_row),
+                          y1 = std::min(sy.bg_first + sy.length, first_row + rows.height());
+        if (y0 >= y1) return true;
+        const std::size_t rows_per_strip = detail::strip_rows(sx.length);
+        const std::size_t strips = (y1 - y0 + rows_per_strip - 1) / rows_per_strip;
+        detail::run_strips(strips, threads, [&](std::size_t begin, std::size_t end) {
+          for (std::size_t y = y0 + begin * rows_per_strip;
+               y < std::min(y1, y0 + end * rows_per_strip); ++y)
+            kernel(fg.row(y - sy.bg_first + sy.fg_first) + 4 * sx.fg_first,
+                   rows.row(y - first_row) + 4 * sx.bg_first, sx.length);
+        });
+        return true;
+      };
+      impl->report.path = fast->name;
+      return Compositor(std::move(impl));
     }
   }
   // fy = y − bg_first + fg_first; kept as an unsigned difference that wraps back.
   const std::size_t fy_minus_y = sy.fg_first - sy.bg_first;
   // One predicate for the fast path and the 8-bit general path: encoded
   // values, or linear light where bg's transfer function is the identity.
-  if (encoded && eight_bit_working(fg.format(), bg))
-    return general<std::uint8_t>(
-        image_rows<std::uint8_t>(fg, bg, sx.fg_first, fy_minus_y, sx.length, o), bg, area, o);
-  return general<float>(image_rows<float>(fg, bg, sx.fg_first, fy_minus_y, sx.length, o), bg, area,
-                        o);
+  Result<RowsRunner> run =
+      encoded && eight_bit_working(fg.format(), bg)
+          ? general<std::uint8_t>(
+                image_rows<std::uint8_t>(fg, bg.space, sx.fg_first, fy_minus_y, sx.length, o), bg,
+                impl->report, o)
+          : general<float>(image_rows<float>(fg, bg.space, sx.fg_first, fy_minus_y, sx.length, o),
+                           bg, impl->report, o);
+  if (!run) return run.error();
+  impl->run = std::move(*run);
+  impl->report.path = encoded && eight_bit_working(fg.format(), bg)
+                          ? std::string(Working<std::uint8_t>::name)
+                          : std::string(Working<float>::name);
+  return Compositor(std::move(impl));
 }
 
-Result<CompositeReport> composite(const RgbaF& colour, ImageView bg, const CompositeOptions& o) {
+Result<Compositor> Compositor::make(const RgbaF& colour, const ImageDescription& bg,
+                                    std::size_t bg_width, std::size_t bg_height,
+                                    const CompositeOptions& o) {
   if (!(o.opacity >= 0 && o.opacity <= 1)) return bad_opacity(o.opacity);
   const auto unit = [](float v) { return v >= 0 && v <= 1; };  // NaN fails
   if (!unit(colour.r) || !unit(colour.g) || !unit(colour.b) || !unit(colour.a))
     return Error{"a colour to composite needs R, G, B and alpha from 0 to 1"};
-  if (bg.width() == 0) return Error{"composite needs a background image, and it is empty"};
-  const CompositeReport area{"", 0, 0, bg.width(), bg.height()};
-  if ((o.domain == Domain::Encoded || bg.space().transfer.is_linear()) &&
-      fits_8_bits(bg.format()) && !straight_alpha(bg))
-    return general<std::uint8_t>(colour_rows<std::uint8_t>(colour, bg, bg.width(), o), bg, area, o);
-  return general<float>(colour_rows<float>(colour, bg, bg.width(), o), bg, area, o);
+  if (bg_width == 0) return Error{"composite needs a background image, and it is empty"};
+  auto impl = std::make_shared<Impl>();
+  impl->bg = bg, impl->width = bg_width, impl->height = bg_height;
+  impl->report = {"", 0, 0, bg_width, bg_height};
+  const bool eight_bit = (o.domain == Domain::Encoded || bg.space.transfer.is_linear()) &&
+                         fits_8_bits(bg.format) && !straight_alpha(bg);
+  Result<RowsRunner> run =
+      eight_bit
+          ? general<std::uint8_t>(colour_rows<std::uint8_t>(colour, bg.space, bg_width, o), bg,
+                                  impl->report, o)
+          : general<float>(colour_rows<float>(colour, bg.space, bg_width, o), bg, impl->report, o);
+  if (!run) return run.error();
+  impl->run = std::move(*run);
+  impl->report.path =
+      eight_bit ? std::string(Working<std::uint8_t>::name) : std::string(Working<float>::name);
+  return Compositor(std::move(impl));
+}
+
+Result<bool> Compositor::run(const ImageView& rows, std::size_t first_row) const {
+  const Impl& c = *impl_;
+  if (!(rows.format() == c.bg.format) || !same_encoding(rows.space(), c.bg.space) ||
+      rows.width() != c.width || first_row > c.height || rows.height() > c.height - first_row)
+    return Error{
+        "rows " + std::to_string(first_row) + " to " + std::to_string(first_row + rows.height()) +
+        " of a " + std::to_string(rows.width()) + "-pixel " + std::string(rows.format().name) +
+        " image do not belong to the " + std::to_string(c.width) + "×" + std::to_string(c.height) +
+        " " + std::string(c.bg.format.name) + " background this composite was made for"};
+  if (c.fg.width() != 0 && overlap_in_memory(c.fg, rows))
+    return Error{"the foreground and background images overlap in memory"};
+  if (!c.run) return true;
+  return c.run(rows, first_row);
+}
+
+const CompositeReport& Compositor::report() const noexcept {
+  return impl_->report;
+}
+
+Result<CompositeReport> composite(ConstImageView fg, ImageView bg, const CompositeOptions& o) {
+  Result<Compositor> c = Compositor::make(fg, ImageDescription::of(bg), bg.width(), bg.height(), o);
+  if (!c) return c.error();
+  if (Result<bool> done = c->run(bg, 0); !done) return done.error();
+  return c->report();
+}
+
+Result<CompositeReport> composite(const RgbaF& colour, ImageView bg, const CompositeOptions& o) {
+  Result<Compositor> c =
+      Compositor::make(colour, ImageDescription::of(bg), bg.width(), bg.height(), o);
+  if (!c) return c.error();
+  if (Result<bool> done = c->run(bg, 0); !done) return done.error();
+  return c->report();
 }
 
 }  // namespace colourconv::fb

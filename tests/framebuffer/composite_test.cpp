@@ -797,6 +797,67 @@ TEST(CompositeImages, InterleavedBackgroundMatchesLinear) {
   EXPECT_TRUE(std::equal(back.bytes().begin(), back.bytes().end(), linear.bytes().begin()));
 }
 
+// A Compositor run on the background strip by strip — strips of 1, 5 and 64
+// rows, in reverse order, the colour form too — writes the bytes that one
+// composite() of the whole background writes, for the fast path, the 8-bit
+// and the float general paths, a foreground in another space and offsets
+// that cut it; rows that are not the background's are refused.
+TEST(CompositeImages, CompositorByStripsIsCompositeOfTheWhole) {
+  const RgbSpace p3 = *rgb_space_by_name("display-p3");
+  struct Case {
+    const PixelFormat& fg;
+    const PixelFormat& bg;
+    bool fg_in_p3;
+    Domain domain;
+    std::ptrdiff_t x, y;
+  };
+  const Case cases[] = {{RGBA8888, RGBA8888_PRE, false, Domain::Encoded, 0, 0},
+                        {RGBA8888, RGB888, false, Domain::Encoded, 3, -2},
+                        {RGBA8888, RGBA8888, false, Domain::Encoded, -4, 5},
+                        {RGBA8888, RGB888, true, Domain::Encoded, 2, 7},
+                        {RGBA16161616, RGB565, false, Domain::Linear, 1, 1}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(std::string(c.fg.name) + " over " + std::string(c.bg.name));
+    Image fg = random_image(c.fg, 37, 70, 0);
+    if (c.fg_in_p3) fg.set_space(p3);
+    const Image bg = random_image(c.bg, 41, 90, 5);
+    CompositeOptions o;
+    o.x = c.x, o.y = c.y, o.domain = c.domain;
+    Image whole = bg;
+    const CompositeReport want = *composite(std::as_const(fg).view(), whole.view(), o);
+    for (std::size_t rows : {1u, 5u, 64u}) {
+      Image strips = bg;
+      const Compositor comp = *Compositor::make(std::as_const(fg).view(),
+                                                ImageDescription::of(std::as_const(bg).view()),
+                                                bg.width(), bg.height(), o);
+      EXPECT_EQ(comp.report().path, want.path);
+      for (std::size_t k = (bg.height() + rows - 1) / rows; k-- > 0;) {
+        const std::size_t y0 = k * rows, n = std::min(rows, bg.height() - y0);
+        const ImageView strip = *strips.view().crop(0, y0, bg.width(), n);
+        ASSERT_TRUE(comp.run(strip, y0)) << rows << " rows, strip " << k;
+      }
+      EXPECT_TRUE(std::equal(whole.bytes().begin(), whole.bytes().end(), strips.bytes().begin()))
+          << rows << " rows a strip";
+    }
+  }
+  // A colour over strips.
+  const Image bg = random_image(RGBA8888_PRE, 19, 30, 0);
+  Image whole = bg, strips = bg;
+  const RgbaF colour{0.25f, 0.5f, 0.75f, 0.5f};
+  ASSERT_TRUE(composite(colour, whole.view()));
+  const Compositor comp =
+      *Compositor::make(colour, ImageDescription::of(std::as_const(bg).view()), 19, 30);
+  for (std::size_t y0 = 0; y0 < 30; y0 += 7)
+    ASSERT_TRUE(comp.run(*strips.view().crop(0, y0, 19, std::min<std::size_t>(7, 30 - y0)), y0));
+  EXPECT_TRUE(std::equal(whole.bytes().begin(), whole.bytes().end(), strips.bytes().begin()));
+  // Rows beyond the background, or of another width, are refused.
+  EXPECT_FALSE(comp.run(*strips.view().crop(0, 0, 19, 7), 25));
+  Image narrow = random_image(RGBA8888_PRE, 18, 3, 0);
+  EXPECT_EQ(comp.run(narrow.view(), 0).error().message,
+            "rows 0 to 3 of a 18-pixel RGBA8888_PRE image do not belong to the 19×30 "
+            "RGBA8888_PRE background this composite was made for");
+}
+
 TEST(CompositeImages, OverlappingViewsAreRefused) {
   Image im = make_rgba(4, 4, RGBA8888, {1, 2, 3, 4});
   const auto r = composite(std::as_const(im).view(), im.view());

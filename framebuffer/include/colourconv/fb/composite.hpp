@@ -89,6 +89,7 @@
 
 #include "colourconv/fb/convert.hpp"
 #include "colourconv/fb/image.hpp"
+#include "colourconv/fb/pipeline.hpp"
 #include "colourconv/fb/premultiply.hpp"
 #include "colourconv/result.hpp"
 
@@ -254,6 +255,34 @@ struct CompositeReport {
 // fg op bg, written into bg (above). The views must not overlap in memory.
 Result<CompositeReport> composite(ConstImageView fg, ImageView bg,
                                   const CompositeOptions& options = {});
+
+// A composite made once — the overlap found, the path chosen, its plans
+// built — for a background of `bg`'s description and size, then run on the
+// background's rows strip by strip, as they stream from a file (composite()
+// is make() and one run() over the whole background). The foreground's
+// pixels must outlive the Compositor; it is immutable and may be run from
+// several threads at once on different rows.
+class Compositor {
+ public:
+  static Result<Compositor> make(ConstImageView fg, const ImageDescription& bg,
+                                 std::size_t bg_width, std::size_t bg_height,
+                                 const CompositeOptions& options = {});
+  static Result<Compositor> make(const RgbaF& colour, const ImageDescription& bg,
+                                 std::size_t bg_width, std::size_t bg_height,
+                                 const CompositeOptions& options = {});
+
+  // Rows first_row … first_row + rows.height() − 1 of the background
+  // (rows.row(0) is row first_row), composited in place: the same bytes
+  // as composite() gives those rows, however the rows are cut. Fails for
+  // rows of another format, space or width, or beyond the background.
+  Result<bool> run(const ImageView& rows, std::size_t first_row) const;
+  const CompositeReport& report() const noexcept;
+
+ private:
+  struct Impl;
+  explicit Compositor(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+  std::shared_ptr<const Impl> impl_;
+};
 
 // A single straight colour (encoded in bg's space, 0–1, alpha 0–1) over, or
 // under, in, … every pixel of bg: a foreground of bg's size at (0, 0);
