@@ -6,6 +6,7 @@
 
 #include "colourconv/conversion/transform.hpp"
 #include "colourconv/fb/convert.hpp"
+#include "colourconv/fb/sample_rules.hpp"
 #include "detail/fast_paths.hpp"
 #include "detail/format_table.hpp"
 #include "detail/pixel_codec.hpp"
@@ -97,6 +98,13 @@ struct Pipeline::Plan {
   std::vector<OpKind> ops;
   bool keep_emissive = false;
   std::optional<Transform> transform;
+  // When the transform is the first op and the source's colour samples are
+  // codes of at most 8 bits: for R, G and B, code → the linear value the
+  // transform decodes it to (Transform::decode_sample), so that no sample
+  // is decoded twice; code_scale turns a sample back into its code. Empty
+  // otherwise.
+  std::array<std::vector<float>, 3> decoded_codes;
+  std::array<float, 3> code_scale{};
   std::array<double, 3> luma_weights{};
   bool linear_luma = true;
   std::optional<NearestColour> nearest;
@@ -155,6 +163,32 @@ Result<bool> check_description(const ImageDescription& d, bool destination) {
                  std::string(f.name) + ", which holds " +
                  std::to_string(std::size_t{1} << f.bits_per_pixel)};
   return true;
+}
+
+}  // namespace
+
+namespace {
+
+// Plan::decoded_codes, where it applies: the unpacked sample of each code
+// (code_to_float, as the unpack table makes it) must come back to its code.
+void tabulate_decoding(Pipeline::Plan& plan) {
+  const std::array<int, 4>& bits = plan.integer_bits;
+  if (plan.src.format.is_float() || plan.ops.empty() || plan.ops.front() != OpKind::Transform ||
+      !plan.transform->matrix_path())
+    return;
+  std::array<std::vector<float>, 3> tables;
+  for (int i = 0; i < 3; ++i) {
+    if (bits[i] > 8) return;
+    const std::uint32_t max = (1u << bits[i]) - 1;
+    const auto scale = static_cast<float>(max);
+    for (std::uint32_t c = 0; c <= max; ++c) {
+      const float v = code_to_float(c, bits[i]);
+      if (static_cast<std::uint32_t>(v * scale + 0.5f) != c) return;
+      tables[i].push_back(plan.transform->decode_sample(v));
+    }
+    plan.code_scale[i] = scale;
+  }
+  plan.decoded_codes = std::move(tables);
 }
 
 }  // namespace
@@ -224,6 +258,7 @@ Result<Pipeline> Pipeline::make(const ImageDescription& src, const ImageDescript
           Transform::make(as_colour_space(src.space), as_colour_space(dst.space), conversion);
       if (!t) return t.error();
       plan->transform = std::move(*t);
+      tabulate_decoding(*plan);
     } else if (op == OpKind::Luma) {
       plan->luma_weights = luma_weights(dst.space, options.luma);
       plan->linear_luma = options.luma_domain == Domain::Linear;
@@ -248,9 +283,19 @@ std::size_t Pipeline::Plan::float_row(const std::byte* in, std::byte* out, std::
         break;
       case OpKind::Transform:
         s.rgb_in.resize(3 * w), s.rgb_out.resize(3 * w);
-        for (std::size_t x = 0; x < w; ++x)
-          for (int i = 0; i < 3; ++i) s.rgb_in[3 * x + i] = px[4 * x + i];
-        transform->apply(std::span<const float>(s.rgb_in), std::span<float>(s.rgb_out));
+        if (!decoded_codes[0].empty()) {
+          // The samples are still codes over their maximum: decoded by table.
+          for (std::size_t x = 0; x < w; ++x)
+            for (int i = 0; i < 3; ++i)
+              s.rgb_in[3 * x + i] =
+                  decoded_codes[i]
+                               [static_cast<std::uint32_t>(px[4 * x + i] * code_scale[i] + 0.5f)];
+          transform->apply_decoded(std::span<const float>(s.rgb_in), std::span<float>(s.rgb_out));
+        } else {
+          for (std::size_t x = 0; x < w; ++x)
+            for (int i = 0; i < 3; ++i) s.rgb_in[3 * x + i] = px[4 * x + i];
+          transform->apply(std::span<const float>(s.rgb_in), std::span<float>(s.rgb_out));
+        }
         for (std::size_t x = 0; x < w; ++x)
           for (int i = 0; i < 3; ++i) px[4 * x + i] = s.rgb_out[3 * x + i];
         break;
@@ -464,7 +509,11 @@ std::vector<std::string> Pipeline::ops() const {
       out.emplace_back("nearest8");
       break;
     case Route::Float:
-      for (OpKind op : p.ops) out.emplace_back(op_name(op));
+      for (OpKind op : p.ops) {
+        if (op == OpKind::Transform && !p.decoded_codes[0].empty())
+          out.emplace_back("decode-codes-by-table");
+        out.emplace_back(op_name(op));
+      }
       if (p.nearest) out.emplace_back("nearest");
       break;
   }

@@ -7,11 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "colourconv/conversion/transform.hpp"
 #include "colourconv/fb/convert.hpp"
 #include "colourconv/fb/half.hpp"
 #include "detail/format_table.hpp"
@@ -230,6 +232,51 @@ TEST(PipelineRun, RefusesViewsThatDoNotMatchThePlan) {
 
 // Each format's own entry of the unpack and pack tables against the general
 // entry, on random rows (every code of small fields appears).
+// The float route decodes samples that are still codes from a table of the
+// transform's own decodings (Transform::decode_sample): for every code of
+// 8-, 6/5- and 4-bit sources, Display P3 → sRGB float, its output is
+// Transform::apply(float) of the unpacked samples, bit for bit.
+TEST(PipelineFloatRoute, DecodingCodesByTableIsTheTransformsOwnDecoding) {
+  const RgbSpace p3 = *rgb_space_by_name("display-p3");
+  const auto rgb = [](const RgbSpace& space) {
+    ColourSpace c;
+    c.kind = SpaceKind::RGB, c.name = space.name, c.rgb = space;
+    return c;
+  };
+  const Transform t = *Transform::make(rgb(p3), rgb(sRGB_space()));
+  for (const PixelFormat& f : {formats::RGB888, formats::RGB565, formats::RGBA4444}) {
+    SCOPED_TRACE(std::string(f.name));
+    // Every code of every channel: 2^16 pixels of random bytes cover the
+    // 256, 64, 32 and 16 codes of each channel many times over.
+    Image src = *Image::make(256, 256, f);
+    std::mt19937 rng(5);
+    for (std::byte& b : src.bytes()) b = static_cast<std::byte>(rng());
+    src.set_space(p3);
+    Image dst = *Image::make(256, 256, formats::RGBA32F);
+    const Pipeline plan = *Pipeline::make(ImageDescription::of(std::as_const(src).view()),
+                                          ImageDescription::of(std::as_const(dst).view()));
+    EXPECT_EQ(plan.path(), "general/float");
+    EXPECT_EQ(plan.ops(), (std::vector<std::string>{"unpack:" + std::string(f.name),
+                                                    "decode-codes-by-table", "transform",
+                                                    "pack:RGBA32F"}));
+    ASSERT_TRUE(convert(plan, std::as_const(src).view(), dst.view()));
+    const detail::RowCodec& codec = detail::row_codec(f);
+    std::vector<float> rgba(4 * 256), in(3 * 256), want(3 * 256);
+    for (std::size_t y = 0; y < 256; ++y) {
+      codec.unpack_float(f, nullptr, std::as_const(src).view().row(y), 256, rgba.data());
+      for (std::size_t x = 0; x < 256; ++x)
+        for (int i = 0; i < 3; ++i) in[3 * x + i] = rgba[4 * x + i];
+      t.apply(std::span<const float>(in), std::span<float>(want));
+      const auto* got = reinterpret_cast<const float*>(std::as_const(dst).view().row(y));
+      for (std::size_t x = 0; x < 256; ++x)
+        for (int i = 0; i < 3; ++i)
+          ASSERT_EQ(std::bit_cast<std::uint32_t>(got[4 * x + i]),
+                    std::bit_cast<std::uint32_t>(want[3 * x + i]))
+              << "pixel " << x << "," << y << " channel " << i;
+    }
+  }
+}
+
 TEST(RowCodec, EverySpecialisedEntryEqualsTheGeneralOne) {
   const detail::RowCodec& general = detail::general_row_codec();
   const Palette palette = palette_of(256, 5);

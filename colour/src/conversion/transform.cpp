@@ -533,12 +533,18 @@ void Transform::apply(std::span<const float> in, std::span<float> out) const noe
   const std::size_t pixels = std::min(in.size() / nin, out.size() / nout);
   if (compiled_) {
     for (std::size_t p = 0; p < pixels; ++p)
-      finish(static_cast<float>(decode_.decode(in[3 * p])),
-             static_cast<float>(decode_.decode(in[3 * p + 1])),
-             static_cast<float>(decode_.decode(in[3 * p + 2])), &out[3 * p]);
+      finish(decode_sample(in[3 * p]), decode_sample(in[3 * p + 1]), decode_sample(in[3 * p + 2]),
+             &out[3 * p]);
     return;
   }
   per_pixel(conversion_, in, out, pixels, 1.0, 1);
+}
+
+void Transform::apply_decoded(std::span<const float> linear, std::span<float> out) const noexcept {
+  if (!matrix_path()) return;
+  const std::size_t pixels = std::min(linear.size(), out.size()) / 3;
+  for (std::size_t p = 0; p < pixels; ++p)
+    finish(linear[3 * p], linear[3 * p + 1], linear[3 * p + 2], &out[3 * p]);
 }
 
 void Transform::apply(std::span<const std::uint8_t> in, std::span<float> out) const noexcept {

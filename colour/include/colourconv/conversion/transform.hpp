@@ -82,6 +82,15 @@ class Transform {
   void apply(std::span<const float> in, std::span<float> out) const noexcept;
   void apply(std::span<const std::uint8_t> in, std::span<float> out) const noexcept;
 
+  // The float path in two steps, for a caller that decodes its samples from
+  // a table of its own (a frame buffer of 8-bit codes holds 256 values):
+  // decode_sample(v) is the linear value apply(float) finds for a sample v,
+  // and apply_decoded() on those values writes what apply(float) writes —
+  // bit for bit. Only for the folded matrix path (matrix_path()).
+  bool matrix_path() const noexcept { return compiled_ && !device_; }
+  float decode_sample(float v) const noexcept { return static_cast<float>(decode_.decode(v)); }
+  void apply_decoded(std::span<const float> linear, std::span<float> out) const noexcept;
+
   const Conversion& conversion() const noexcept { return conversion_; }
   // Whether the folded matrix path or the CMY/CMYK formulas serve this
   // pair (else per-pixel double).
