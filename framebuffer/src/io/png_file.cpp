@@ -162,8 +162,13 @@ bool write_header(png_structp png, png_infop info, const WriteArgs* a) {
 // write only IEND, and refuses to when libpng has not made the IDATs itself).
 bool write_chunks(png_structp png, const std::vector<std::vector<std::uint8_t>>& idat, bool end) {
   if (setjmp(png_jmpbuf(png))) return false;
+  // A chunk holds less than 2^31 bytes (PNG §5.3): a segment's bytes go in
+  // chunks of at most 1 GiB.
+  constexpr std::size_t kChunk = std::size_t{1} << 30;
   for (const std::vector<std::uint8_t>& data : idat)
-    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), data.data(), data.size());
+    for (std::size_t at = 0; at < data.size(); at += kChunk)
+      png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), data.data() + at,
+                      std::min(kChunk, data.size() - at));
   if (end) png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
   return true;
 }

@@ -121,25 +121,37 @@ struct PngIdatEncoder::Segment {
     ok = dictionary_bytes == 0 || deflateSetDictionary(&z, input - dictionary_bytes,
                                                        static_cast<uInt>(dictionary_bytes)) == Z_OK;
     compressed.resize(deflateBound(&z, filtered_bytes) + 64);
-    z.next_in = const_cast<std::uint8_t*>(input);
-    z.avail_in = static_cast<uInt>(filtered_bytes);
+    // zlib counts in 32 bits: the input goes in by the gibibyte (a row of a
+    // huge image can be longer), the flush with its last part.
+    constexpr std::size_t kPart = std::size_t{1} << 30;
+    std::size_t fed = 0;
     while (ok) {
+      if (z.avail_in == 0 && fed < filtered_bytes) {
+        const std::size_t part = std::min(kPart, filtered_bytes - fed);
+        z.next_in = const_cast<std::uint8_t*>(input + fed);
+        z.avail_in = static_cast<uInt>(part);
+        fed += part;
+      }
+      const bool final_part = fed == filtered_bytes;
+      const std::size_t room = std::min(kPart, compressed.size() - z.total_out);
       z.next_out = compressed.data() + z.total_out;
-      z.avail_out = static_cast<uInt>(compressed.size() - z.total_out);
-      const int rc = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
-      if (rc == Z_STREAM_END || (!last && rc == Z_OK && z.avail_in == 0 && z.avail_out > 0)) break;
-      if (rc != Z_OK && rc != Z_BUF_ERROR) ok = false;
-      if (ok) compressed.resize(compressed.size() * 2);
+      z.avail_out = static_cast<uInt>(room);
+      const int flush = !final_part ? Z_NO_FLUSH : last ? Z_FINISH : Z_SYNC_FLUSH;
+      const int rc = deflate(&z, flush);
+      if (rc == Z_STREAM_END) break;
+      if (rc != Z_OK && rc != Z_BUF_ERROR) {
+        ok = false;
+        break;
+      }
+      // A sync flush is complete when it leaves output room to spare.
+      if (final_part && !last && z.avail_in == 0 && z.avail_out > 0) break;
+      if (z.total_out == compressed.size()) compressed.resize(compressed.size() * 2);
     }
     compressed.resize(ok ? z.total_out : 0);
     deflateEnd(&z);
   }
 };
 
-// Where the tasks run: the caller's own arena when it is no wider than the
-// workers asked for (inside a pixel pipeline's arena the tasks then share
-// its threads rather than wait for threads of their own), else an arena of
-// that many workers.
 // The workers: a queue of segments to compress, oldest first, and one task
 // spawned a segment that compresses whichever is oldest when it runs. The
 // tasks run in the caller's arena when it is no wider than the workers asked
