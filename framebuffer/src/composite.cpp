@@ -13,24 +13,13 @@
 #include <utility>
 
 #include "colourconv/fb/sample_rules.hpp"
+#include "colourconv/name_table.hpp"
 #include "detail/composite_src_over.hpp"
 #include "detail/strips.hpp"
 
 namespace colourconv::fb {
 
 namespace {
-
-// --- names ---------------------------------------------------------------------
-
-// Lower case without '-' and '_': "src-over", "SrcOver" and "src_over" meet.
-std::string folded(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '-' || c == '_') continue;
-    out += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-  }
-  return out;
-}
 
 // --- rectangles ----------------------------------------------------------------
 
@@ -386,51 +375,45 @@ Error bad_opacity(double opacity) {
 
 // --- names -------------------------------------------------------------------------
 
-// Other tools' names for the same operators: ImageMagick's -compose names
-// (Over, In, Out, Atop, Copy) and the W3C canvas's globalCompositeOperation
-// (source-over, destination-in, copy, …), compared folded as ours are.
-struct OperatorAlias {
-  std::string_view name;
-  CompositeOperator op;
-};
-constexpr OperatorAlias kOperatorAliases[] = {
-    {"over", CompositeOperator::SrcOver},
-    {"in", CompositeOperator::SrcIn},
-    {"out", CompositeOperator::SrcOut},
-    {"atop", CompositeOperator::SrcAtop},
-    {"copy", CompositeOperator::Src},
-    {"source-over", CompositeOperator::SrcOver},
-    {"source-in", CompositeOperator::SrcIn},
-    {"source-out", CompositeOperator::SrcOut},
-    {"source-atop", CompositeOperator::SrcAtop},
-    {"destination", CompositeOperator::Dst},
-    {"destination-over", CompositeOperator::DstOver},
-    {"destination-in", CompositeOperator::DstIn},
-    {"destination-out", CompositeOperator::DstOut},
-    {"destination-atop", CompositeOperator::DstAtop},
-};
+// Ours (Porter & Duff's, with "over" listed for src-over), then other tools'
+// names for the same operators: ImageMagick's -compose names (In, Out, Atop,
+// Copy) and the W3C canvas's globalCompositeOperation (source-over,
+// destination-in, copy, …).
+constexpr std::array<NameEntry<CompositeOperator>, 13> kOperatorAliases{{
+    {"in", CompositeOperator::SrcIn, true},
+    {"out", CompositeOperator::SrcOut, true},
+    {"atop", CompositeOperator::SrcAtop, true},
+    {"copy", CompositeOperator::Src, true},
+    {"source-over", CompositeOperator::SrcOver, true},
+    {"source-in", CompositeOperator::SrcIn, true},
+    {"source-out", CompositeOperator::SrcOut, true},
+    {"source-atop", CompositeOperator::SrcAtop, true},
+    {"destination", CompositeOperator::Dst, true},
+    {"destination-over", CompositeOperator::DstOver, true},
+    {"destination-in", CompositeOperator::DstIn, true},
+    {"destination-out", CompositeOperator::DstOut, true},
+    {"destination-atop", CompositeOperator::DstAtop, true},
+}};
+constexpr std::size_t kOperatorNameCount = std::size(kPorterDuff) + 1 + kOperatorAliases.size();
+constexpr auto kOperatorNames = [] {
+  std::array<NameEntry<CompositeOperator>, kOperatorNameCount> entries{};
+  std::size_t n = 0;
+  for (const PorterDuff& p : kPorterDuff) entries[n++] = {p.name, p.op};
+  entries[n++] = {"over", CompositeOperator::SrcOver};
+  for (const NameEntry<CompositeOperator>& a : kOperatorAliases) entries[n++] = a;
+  return NameTable<CompositeOperator, kOperatorNameCount>("compositing operator", entries);
+}();
 
 Result<CompositeOperator> composite_operator_by_name(std::string_view name) {
-  const std::string key = folded(name);
-  for (const PorterDuff& p : kPorterDuff)
-    if (folded(p.name) == key) return p.op;
-  for (const OperatorAlias& a : kOperatorAliases)
-    if (folded(a.name) == key) return a.op;
-  std::string names;
-  for (const std::string& n : composite_operator_names()) names += (names.empty() ? "" : ", ") + n;
-  return Error{"unknown compositing operator '" + std::string(name) + "': expected one of " +
-               names};
+  return kOperatorNames.parse(name);
 }
 
 std::string_view composite_operator_name(CompositeOperator op) noexcept {
-  return porter_duff(op).name;
+  return kOperatorNames.name(op);
 }
 
 std::vector<std::string> composite_operator_names() {
-  std::vector<std::string> names;
-  for (const PorterDuff& p : kPorterDuff) names.emplace_back(p.name);
-  names.emplace_back("over");
-  return names;
+  return kOperatorNames.names();
 }
 
 // --- rows --------------------------------------------------------------------------

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "colourconv/fb/sample_rules.hpp"
+#include "colourconv/name_table.hpp"
 #include "detail/dither_engines.hpp"
-#include "detail/dither_names.hpp"
 
 namespace colourconv::fb {
 
@@ -306,13 +306,16 @@ const DitherMethodInfo& dither_method_info(DitherMethod method) noexcept {
   return kMethods[i < std::size(kMethods) ? i : 0];
 }
 
+// The names of kMethods, in its order.
+constexpr auto kMethodNames = [] {
+  std::array<NameEntry<DitherMethod>, std::size(kMethods)> entries{};
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    entries[i] = {kMethods[i].name, kMethods[i].method};
+  return NameTable<DitherMethod, std::size(kMethods)>("dither method", entries);
+}();
+
 Result<DitherMethod> dither_method_by_name(std::string_view name) {
-  std::string names;
-  for (const DitherMethodInfo& m : kMethods) {
-    if (detail::equal_ignoring_case(name, m.name)) return m.method;
-    names += (names.empty() ? "" : ", ") + std::string(m.name);
-  }
-  return Error{"unknown dither method '" + std::string(name) + "': expected one of " + names};
+  return kMethodNames.parse(name);
 }
 
 std::optional<DiffusionKernelId> diffusion_kernel_of(DitherMethod method) noexcept {
@@ -321,31 +324,20 @@ std::optional<DiffusionKernelId> diffusion_kernel_of(DitherMethod method) noexce
   return static_cast<DiffusionKernelId>(i - kFirstDiffusion);
 }
 
+constexpr NameTable<PaletteMatch, 6> kPaletteMatches{"palette match",
+                                                     {{{"gamma-rgb", PaletteMatch::GammaRGB},
+                                                       {"linear-rgb", PaletteMatch::LinearRGB},
+                                                       {"rgb", PaletteMatch::EncodedRGB},
+                                                       {"oklab", PaletteMatch::OKLab},
+                                                       {"lab", PaletteMatch::CIELAB},
+                                                       {"cielab", PaletteMatch::CIELAB, true}}}};
+
 Result<PaletteMatch> palette_match_by_name(std::string_view name) {
-  if (detail::equal_ignoring_case(name, "gamma-rgb")) return PaletteMatch::GammaRGB;
-  if (detail::equal_ignoring_case(name, "linear-rgb")) return PaletteMatch::LinearRGB;
-  if (detail::equal_ignoring_case(name, "rgb")) return PaletteMatch::EncodedRGB;
-  if (detail::equal_ignoring_case(name, "oklab")) return PaletteMatch::OKLab;
-  if (detail::equal_ignoring_case(name, "lab") || detail::equal_ignoring_case(name, "cielab"))
-    return PaletteMatch::CIELAB;
-  return Error{"unknown palette match '" + std::string(name) +
-               "': expected gamma-rgb, linear-rgb, rgb, oklab or lab"};
+  return kPaletteMatches.parse(name);
 }
 
 std::string_view palette_match_name(PaletteMatch match) noexcept {
-  switch (match) {
-    case PaletteMatch::GammaRGB:
-      return "gamma-rgb";
-    case PaletteMatch::LinearRGB:
-      return "linear-rgb";
-    case PaletteMatch::EncodedRGB:
-      return "rgb";
-    case PaletteMatch::OKLab:
-      return "oklab";
-    case PaletteMatch::CIELAB:
-      break;
-  }
-  return "lab";
+  return kPaletteMatches.name(match);
 }
 
 PaletteMatch dither_palette_match(const DitherTarget& target,

@@ -2,18 +2,21 @@
 
 #include <string>
 
-#include "detail/dither_names.hpp"
+#include "colourconv/name_table.hpp"
 
 namespace colourconv::fb {
 
+namespace {
+constexpr NameTable<Domain, 2> kDomains{
+    "domain", {{{"linear", Domain::Linear}, {"encoded", Domain::Encoded}}}};
+}  // namespace
+
 Result<Domain> domain_by_name(std::string_view name) {
-  if (detail::equal_ignoring_case(name, "linear")) return Domain::Linear;
-  if (detail::equal_ignoring_case(name, "encoded")) return Domain::Encoded;
-  return Error{"unknown domain '" + std::string(name) + "': expected linear or encoded"};
+  return kDomains.parse(name);
 }
 
 std::string_view domain_name(Domain domain) noexcept {
-  return domain == Domain::Linear ? "linear" : "encoded";
+  return kDomains.name(domain);
 }
 
 }  // namespace colourconv::fb

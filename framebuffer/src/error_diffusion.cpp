@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "detail/dither_names.hpp"
+#include "colourconv/name_table.hpp"
 
 namespace colourconv::fb {
 
@@ -11,14 +11,14 @@ std::span<const DiffusionKernel> diffusion_kernels() noexcept {
 }
 
 Result<DiffusionKernelId> diffusion_kernel_by_name(std::string_view name) {
-  std::string names;
-  for (std::size_t i = 0; i < kDiffusionKernels.size(); ++i) {
-    if (detail::equal_ignoring_case(name, kDiffusionKernels[i].name))
-      return static_cast<DiffusionKernelId>(i);
-    names += (i ? ", " : "") + std::string(kDiffusionKernels[i].name);
-  }
-  return Error{"unknown error-diffusion kernel '" + std::string(name) + "': expected one of " +
-               names};
+  static constexpr auto kNames = [] {
+    std::array<NameEntry<DiffusionKernelId>, kDiffusionKernels.size()> entries{};
+    for (std::size_t i = 0; i < entries.size(); ++i)
+      entries[i] = {kDiffusionKernels[i].name, static_cast<DiffusionKernelId>(i)};
+    return NameTable<DiffusionKernelId, kDiffusionKernels.size()>("error-diffusion kernel",
+                                                                  entries);
+  }();
+  return kNames.parse(name);
 }
 
 }  // namespace colourconv::fb

@@ -9,17 +9,18 @@
 #include <string>
 #include <vector>
 
+#include "colourconv/name_table.hpp"
 #include "detail/kd_tree.hpp"
 #include "detail/match_coordinates.hpp"
 
 namespace colourconv::fb {
 
 Result<MatchSpace> match_space_by_name(std::string_view name) {
-  std::string lower(name);
-  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (lower == "lab" || lower == "cielab") return MatchSpace::CIELAB;
-  if (lower == "oklab") return MatchSpace::OKLab;
-  return Error{"unknown matching space '" + std::string(name) + "': expected lab or oklab"};
+  static constexpr NameTable<MatchSpace, 3> kSpaces{"matching space",
+                                                    {{{"lab", MatchSpace::CIELAB},
+                                                      {"oklab", MatchSpace::OKLab},
+                                                      {"cielab", MatchSpace::CIELAB, true}}}};
+  return kSpaces.parse(name);
 }
 
 namespace {

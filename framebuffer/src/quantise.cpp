@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "colourconv/difference/delta_e.hpp"
+#include "colourconv/name_table.hpp"
 #include "detail/kd_tree.hpp"
 #include "detail/match_coordinates.hpp"
 #include "detail/quantisers.hpp"
@@ -226,13 +227,12 @@ QuantiseQuality measure(std::span<const WeightedColour> colours,
 }  // namespace
 
 Result<QuantiseMethod> quantise_method_by_name(std::string_view name) {
-  std::string n(name);
-  for (char& c : n) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (n == "median-cut" || n == "mediancut") return QuantiseMethod::MedianCut;
-  if (n == "octree") return QuantiseMethod::Octree;
-  if (n == "kmeans" || n == "k-means") return QuantiseMethod::KMeans;
-  return Error{"unknown quantisation method '" + std::string(name) +
-               "': expected median-cut, octree or kmeans"};
+  static constexpr NameTable<QuantiseMethod, 3> kMethods{
+      "quantisation method",
+      {{{"median-cut", QuantiseMethod::MedianCut},
+        {"octree", QuantiseMethod::Octree},
+        {"kmeans", QuantiseMethod::KMeans}}}};
+  return kMethods.parse(name);
 }
 
 Result<Quantisation> quantise(ConstImageView image, const QuantiseOptions& options) {

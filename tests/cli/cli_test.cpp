@@ -869,7 +869,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"UnknownGamutMapping",
                  "",
                  {"convert", "rec2020", "srgb", "0", "1", "0", "--gamut-map", "perceptual"},
-                 "--gamut-map: unknown gamut mapping 'perceptual'; expected clip, white or chroma"},
+                 "--gamut-map: unknown gamut mapping 'perceptual': expected clip, white or chroma"},
         BadInput{"GamutMapToLab",
                  "",
                  {"convert", "rec2020", "lab", "0", "1", "0", "--gamut-map", "chroma"},

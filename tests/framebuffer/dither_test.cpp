@@ -906,5 +906,18 @@ TEST(Dither, OrderedGivesTheSameBytesOnEveryThreadCount) {
   }
 }
 
+// ImageMagick's -dither names and other spellings of ours: case and
+// separators aside, a name is one name (NameTable).
+TEST(DitherNames, ImageMagicksSpellingsAreOurs) {
+  EXPECT_EQ(*dither_method_by_name("FloydSteinberg"), DitherMethod::FloydSteinberg);
+  EXPECT_EQ(*dither_method_by_name("floyd_steinberg"), DitherMethod::FloydSteinberg);
+  EXPECT_EQ(*dither_method_by_name("JarvisJudiceNinke"), DitherMethod::JarvisJudiceNinke);
+  EXPECT_EQ(*palette_match_by_name("Gamma_RGB"), PaletteMatch::GammaRGB);
+  EXPECT_EQ(*palette_match_by_name("CIELAB"), PaletteMatch::CIELAB);
+  EXPECT_EQ(palette_match_name(PaletteMatch::CIELAB), "lab");
+  EXPECT_EQ(palette_match_by_name("xyz").error().message,
+            "unknown palette match 'xyz': expected gamma-rgb, linear-rgb, rgb, oklab or lab");
+}
+
 }  // namespace
 }  // namespace colourconv::fb

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "detail/text.hpp"
+#include "colourconv/name_table.hpp"
 
 namespace colourconv {
 namespace {
@@ -18,14 +18,12 @@ constexpr Matrix3 kVonKries{{{{0.40024, 0.70760, -0.08081},  //
                               {0.0, 0.0, 0.91822}}}};
 constexpr Matrix3 kIdentity = Matrix3::identity();
 
-struct Named {
-  AdaptationMethod method;
-  std::string_view name;
-};
-constexpr Named kNames[] = {{AdaptationMethod::bradford, "bradford"},
-                            {AdaptationMethod::cat02, "cat02"},
-                            {AdaptationMethod::von_kries, "von-kries"},
-                            {AdaptationMethod::xyz_scaling, "xyz-scaling"}};
+constexpr NameTable<AdaptationMethod, 5> kNames{"chromatic adaptation",
+                                                {{{"bradford", AdaptationMethod::bradford},
+                                                  {"cat02", AdaptationMethod::cat02},
+                                                  {"von-kries", AdaptationMethod::von_kries},
+                                                  {"xyz-scaling", AdaptationMethod::xyz_scaling},
+                                                  {"xyz", AdaptationMethod::xyz_scaling, true}}}};
 
 }  // namespace
 
@@ -58,26 +56,15 @@ Matrix3 adaptation_between(const xy& source_white, const xy& destination_white,
 }
 
 Result<AdaptationMethod> adaptation_method_by_name(std::string_view name) {
-  const std::string n = detail::lower(name);
-  for (const Named& m : kNames)
-    if (n == m.name) return m.method;
-  if (n == "vonkries" || n == "von_kries") return AdaptationMethod::von_kries;
-  if (n == "xyz" || n == "xyz_scaling") return AdaptationMethod::xyz_scaling;
-  return Error{fmt::format(
-      "unknown chromatic adaptation '{}'; expected bradford, cat02, von-kries or xyz-scaling",
-      name)};
+  return kNames.parse(name);
 }
 
 std::string_view name_of(AdaptationMethod method) noexcept {
-  for (const Named& m : kNames)
-    if (m.method == method) return m.name;
-  return "?";
+  return kNames.name(method);
 }
 
 std::vector<std::string> adaptation_method_names() {
-  std::vector<std::string> names;
-  for (const Named& m : kNames) names.emplace_back(m.name);
-  return names;
+  return kNames.names();
 }
 
 }  // namespace colourconv

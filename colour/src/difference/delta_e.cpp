@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "detail/text.hpp"
+#include "colourconv/name_table.hpp"
 
 namespace colourconv {
 namespace {
@@ -33,18 +33,17 @@ double pow7(double x) noexcept {
 // 25⁷, the constant of G and R_C.
 constexpr double k25To7 = 25.0 * 25 * 25 * 25 * 25 * 25 * 25;
 
-struct Named {
-  DeltaEMethod method;
-  std::string_view name;
-};
-constexpr Named kNames[] = {{DeltaEMethod::cie1976, "76"},
-                            {DeltaEMethod::cie1994, "94"},
-                            {DeltaEMethod::ciede2000, "2000"},
-                            {DeltaEMethod::ok, "ok"}};
-constexpr Named kAliases[] = {
-    {DeltaEMethod::cie1976, "cie76"},       {DeltaEMethod::cie1976, "cie1976"},
-    {DeltaEMethod::cie1994, "cie94"},       {DeltaEMethod::cie1994, "cie1994"},
-    {DeltaEMethod::ciede2000, "ciede2000"}, {DeltaEMethod::ciede2000, "de2000"}};
+constexpr NameTable<DeltaEMethod, 10> kNames{"colour-difference method",
+                                             {{{"76", DeltaEMethod::cie1976},
+                                               {"94", DeltaEMethod::cie1994},
+                                               {"2000", DeltaEMethod::ciede2000},
+                                               {"ok", DeltaEMethod::ok},
+                                               {"cie76", DeltaEMethod::cie1976, true},
+                                               {"cie1976", DeltaEMethod::cie1976, true},
+                                               {"cie94", DeltaEMethod::cie1994, true},
+                                               {"cie1994", DeltaEMethod::cie1994, true},
+                                               {"ciede2000", DeltaEMethod::ciede2000, true},
+                                               {"de2000", DeltaEMethod::ciede2000, true}}}};
 
 }  // namespace
 
@@ -127,27 +126,15 @@ double delta_E_OK(const OKLab& a, const OKLab& b) noexcept {
 }
 
 Result<DeltaEMethod> delta_e_method_by_name(std::string_view name) {
-  const std::string n = detail::lower(name);
-  for (const Named& m : kNames)
-    if (n == m.name) return m.method;
-  for (const Named& m : kAliases)
-    if (n == m.name) return m.method;
-  return Error{fmt::format(
-      "unknown colour-difference method '{}'; expected 76, 94, 2000 or ok (also cie76, cie94, "
-      "ciede2000, de2000)",
-      name)};
+  return kNames.parse(name);
 }
 
 std::string_view name_of(DeltaEMethod method) noexcept {
-  for (const Named& m : kNames)
-    if (m.method == method) return m.name;
-  return "?";
+  return kNames.name(method);
 }
 
 std::vector<std::string> delta_e_method_names() {
-  std::vector<std::string> names;
-  for (const Named& m : kNames) names.emplace_back(m.name);
-  return names;
+  return kNames.names();
 }
 
 }  // namespace colourconv

@@ -7,19 +7,17 @@
 #include <fmt/format.h>
 
 #include "colourconv/difference/delta_e.hpp"
-#include "detail/text.hpp"
+#include "colourconv/name_table.hpp"
 
 namespace colourconv {
 namespace {
 
-struct Named {
-  GamutMapping mapping;
-  const char* name;
-};
-constexpr Named kNames[] = {{GamutMapping::none, "none"},
-                            {GamutMapping::clip, "clip"},
-                            {GamutMapping::white, "white"},
-                            {GamutMapping::chroma, "chroma"}};
+// "none" is accepted but not offered: it is the absence of a mapping.
+constexpr NameTable<GamutMapping, 4> kNames{"gamut mapping",
+                                            {{{"clip", GamutMapping::clip},
+                                              {"white", GamutMapping::white},
+                                              {"chroma", GamutMapping::chroma},
+                                              {"none", GamutMapping::none, true}}}};
 
 bool finite(const Vector3& v) noexcept {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
@@ -37,20 +35,15 @@ Vector3 clamped(const Vector3& v) noexcept {
 }  // namespace
 
 Result<GamutMapping> gamut_mapping_by_name(std::string_view name) {
-  const std::string n = detail::lower(name);
-  for (const Named& k : kNames)
-    if (n == k.name) return k.mapping;
-  return Error{fmt::format("unknown gamut mapping '{}'; expected clip, white or chroma", name)};
+  return kNames.parse(name);
 }
 
 std::string_view name_of(GamutMapping mapping) noexcept {
-  for (const Named& k : kNames)
-    if (k.mapping == mapping) return k.name;
-  return "none";
+  return kNames.name(mapping);
 }
 
 std::vector<std::string> gamut_mapping_names() {
-  return {"clip", "white", "chroma"};
+  return kNames.names();
 }
 
 GamutMapper::GamutMapper(const RgbSpace& space, GamutMapping mapping, AdaptationMethod adaptation)

@@ -6,18 +6,17 @@
 #include <cmath>
 #include <limits>
 
-#include "detail/text.hpp"
+#include "colourconv/name_table.hpp"
 
 namespace colourconv {
 namespace {
 
-struct Named {
-  BlackGeneration generation;
-  std::string_view name;
-};
-constexpr Named kNames[] = {{BlackGeneration::normalised, "normalised"},
-                            {BlackGeneration::textbook, "textbook"},
-                            {BlackGeneration::none, "none"}};
+constexpr NameTable<BlackGeneration, 4> kNames{
+    "CMYK black generation",
+    {{{"normalised", BlackGeneration::normalised},
+      {"textbook", BlackGeneration::textbook},
+      {"none", BlackGeneration::none},
+      {"normalized", BlackGeneration::normalised, true}}}};
 
 // The largest total coverage, as a fraction: four inks at 100 %.
 constexpr double kMaxTotal = 4;
@@ -83,24 +82,15 @@ RGB CMY_to_RGB(const CMY& c) noexcept {
 }
 
 Result<BlackGeneration> black_generation_by_name(std::string_view name) {
-  const std::string n = detail::lower(name);
-  for (const Named& g : kNames)
-    if (n == g.name) return g.generation;
-  if (n == "normalized") return BlackGeneration::normalised;
-  return Error{fmt::format(
-      "unknown CMYK black generation '{}'; expected normalised, textbook or none", name)};
+  return kNames.parse(name);
 }
 
 std::string_view name_of(BlackGeneration generation) noexcept {
-  for (const Named& g : kNames)
-    if (g.generation == generation) return g.name;
-  return "?";
+  return kNames.name(generation);
 }
 
 std::vector<std::string> black_generation_names() {
-  std::vector<std::string> names;
-  for (const Named& g : kNames) names.emplace_back(g.name);
-  return names;
+  return kNames.names();
 }
 
 Result<CMYKOptions> check_CMYK_options(const CMYKOptions& options) {
