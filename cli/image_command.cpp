@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -182,8 +183,6 @@ DitherOptions dither_options(const Options& o, const ConvertOptions& convert_opt
   if (o.dither_linear) d.domain = Domain::Linear;
   d.serpentine = o.serpentine;
   d.amount = diffusion_amount(o.amount);
-  if (o.halftone != 0 && d.method != DitherMethod::Halftone)
-    throw InputError("--halftone N goes with --dither halftone");
   if (o.halftone != 0) d.halftone_size = o.halftone;
   if (!o.screen.empty()) {
     const std::vector<double> v = parse_numbers(o.screen, 2, "--screen");
@@ -225,19 +224,24 @@ Palette level_palette(int n) {
 // Dithering options that the method or target in hand would not use are
 // refused, not ignored: a script that passes them has a mistake to hear of.
 void refuse_options_that_do_not_apply(const Options& o, DitherMethod method, bool format_given) {
-  const bool diffusion = diffusion_kernel_of(method).has_value();
   const auto refuse = [](bool bad, const std::string& message) {
     if (bad) throw InputError(message);
   };
-  refuse(!diffusion && o.serpentine,
-         "--serpentine goes with an error-diffusion method (floyd-steinberg, …)");
-  refuse(!diffusion && given(o.amount_option),
-         "--amount goes with an error-diffusion method (floyd-steinberg, …)");
-  refuse(method != DitherMethod::Screen && (!o.screen.empty() || given(o.dpi_option)),
-         "--screen and --dpi go with --dither screen");
-  refuse(method != DitherMethod::BlueNoise &&
-             (given(o.blue_noise_size_option) || given(o.seed_option)),
-         "--blue-noise-size and --seed go with --dither blue-noise");
+  // The method table says which methods read which options.
+  for (const auto& [given_here, setting, flags] :
+       {std::tuple{o.serpentine, DitherSetting::Serpentine, "--serpentine goes"},
+        {given(o.amount_option), DitherSetting::Amount, "--amount goes"},
+        {o.halftone != 0, DitherSetting::HalftoneSize, "--halftone N goes"},
+        {!o.screen.empty() || given(o.dpi_option), DitherSetting::Screen, "--screen and --dpi go"},
+        {given(o.blue_noise_size_option) || given(o.seed_option), DitherSetting::BlueNoise,
+         "--blue-noise-size and --seed go"}}) {
+    if (!given_here || dither_method_reads(method, setting)) continue;
+    const std::vector<std::string_view> methods = dither_methods_reading(setting);
+    std::string list;
+    for (std::size_t i = 0; i < methods.size(); ++i)
+      list += (i == 0 ? "" : i + 1 == methods.size() ? " or " : ", ") + std::string(methods[i]);
+    throw InputError(std::string(flags) + " with --dither " + list);
+  }
   refuse(!(o.quality_sigma > 0 && o.quality_sigma <= 1000),  // NaN fails too
          "--quality-sigma: the blur in pixels, above 0 and at most 1000");
   refuse(o.levels != 0 && !o.palette.empty(),

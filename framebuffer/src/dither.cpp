@@ -23,25 +23,34 @@ using detail::LevelSet;
 constexpr std::size_t kMaxDitherWidth = std::size_t{1} << 28;
 
 constexpr DitherFamily kOrdered = DitherFamily::Ordered, kDiffusion = DitherFamily::ErrorDiffusion;
+constexpr std::uint8_t bit(DitherSetting s) {
+  return static_cast<std::uint8_t>(1u << static_cast<unsigned>(s));
+}
+// What each family and method reads beyond the method itself.
+constexpr std::uint8_t kNone = 0, kHalftone = bit(DitherSetting::HalftoneSize),
+                       kScreen = bit(DitherSetting::Screen),
+                       kBlueNoise = bit(DitherSetting::BlueNoise),
+                       kDiffusionSettings =
+                           bit(DitherSetting::Serpentine) | bit(DitherSetting::Amount);
 
 // clang-format off
 constexpr DitherMethodInfo kMethods[] = {
-    {DitherMethod::Threshold, "threshold", kOrdered, "a fixed threshold of one half: each value to its nearest level"},
-    {DitherMethod::Bayer2, "bayer2", kOrdered, "ordered dither, 2x2 Bayer matrix (5 levels between two outputs)"},
-    {DitherMethod::Bayer4, "bayer4", kOrdered, "ordered dither, 4x4 Bayer matrix (17 levels)"},
-    {DitherMethod::Bayer8, "bayer8", kOrdered, "ordered dither, 8x8 Bayer matrix (65 levels)"},
-    {DitherMethod::Bayer16, "bayer16", kOrdered, "ordered dither, 16x16 Bayer matrix (257 levels)"},
-    {DitherMethod::BlueNoise, "blue-noise", kOrdered, "ordered dither with a void-and-cluster blue-noise mask (64x64, seeded)"},
-    {DitherMethod::Halftone, "halftone", kOrdered, "the course text's n x n halftone patterns, n^2 + 1 levels (--halftone N)"},
-    {DitherMethod::Screen, "screen", kOrdered, "a clustered-dot screen at an angle and frequency (--screen ANGLE,LPI --dpi D)"},
-    {DitherMethod::FloydSteinberg, "floyd-steinberg", kDiffusion, "error diffusion, Floyd-Steinberg (1976): 4 neighbours, /16"},
-    {DitherMethod::JarvisJudiceNinke, "jarvis-judice-ninke", kDiffusion, "error diffusion, Jarvis, Judice and Ninke (1976): 12 neighbours, /48"},
-    {DitherMethod::Stucki, "stucki", kDiffusion, "error diffusion, Stucki (1981): 12 neighbours, /42"},
-    {DitherMethod::Atkinson, "atkinson", kDiffusion, "error diffusion, Atkinson (Apple): 6 neighbours, 1/8 each, 3/4 of the error"},
-    {DitherMethod::Burkes, "burkes", kDiffusion, "error diffusion, Burkes (1988): 7 neighbours over two rows, /32"},
-    {DitherMethod::Sierra, "sierra", kDiffusion, "error diffusion, Sierra (1989): 10 neighbours over three rows, /32"},
-    {DitherMethod::SierraTwoRow, "sierra-two-row", kDiffusion, "error diffusion, two-row Sierra (1990): 7 neighbours, /16"},
-    {DitherMethod::SierraLite, "sierra-lite", kDiffusion, "error diffusion, Sierra Lite (1990): 3 neighbours, /4"},
+    {DitherMethod::Threshold, "threshold", kOrdered, "a fixed threshold of one half: each value to its nearest level", kNone},
+    {DitherMethod::Bayer2, "bayer2", kOrdered, "ordered dither, 2x2 Bayer matrix (5 levels between two outputs)", kNone},
+    {DitherMethod::Bayer4, "bayer4", kOrdered, "ordered dither, 4x4 Bayer matrix (17 levels)", kNone},
+    {DitherMethod::Bayer8, "bayer8", kOrdered, "ordered dither, 8x8 Bayer matrix (65 levels)", kNone},
+    {DitherMethod::Bayer16, "bayer16", kOrdered, "ordered dither, 16x16 Bayer matrix (257 levels)", kNone},
+    {DitherMethod::BlueNoise, "blue-noise", kOrdered, "ordered dither with a void-and-cluster blue-noise mask (64x64, seeded)", kBlueNoise},
+    {DitherMethod::Halftone, "halftone", kOrdered, "the course text's n x n halftone patterns, n^2 + 1 levels (--halftone N)", kHalftone},
+    {DitherMethod::Screen, "screen", kOrdered, "a clustered-dot screen at an angle and frequency (--screen ANGLE,LPI --dpi D)", kScreen},
+    {DitherMethod::FloydSteinberg, "floyd-steinberg", kDiffusion, "error diffusion, Floyd-Steinberg (1976): 4 neighbours, /16", kDiffusionSettings},
+    {DitherMethod::JarvisJudiceNinke, "jarvis-judice-ninke", kDiffusion, "error diffusion, Jarvis, Judice and Ninke (1976): 12 neighbours, /48", kDiffusionSettings},
+    {DitherMethod::Stucki, "stucki", kDiffusion, "error diffusion, Stucki (1981): 12 neighbours, /42", kDiffusionSettings},
+    {DitherMethod::Atkinson, "atkinson", kDiffusion, "error diffusion, Atkinson (Apple): 6 neighbours, 1/8 each, 3/4 of the error", kDiffusionSettings},
+    {DitherMethod::Burkes, "burkes", kDiffusion, "error diffusion, Burkes (1988): 7 neighbours over two rows, /32", kDiffusionSettings},
+    {DitherMethod::Sierra, "sierra", kDiffusion, "error diffusion, Sierra (1989): 10 neighbours over three rows, /32", kDiffusionSettings},
+    {DitherMethod::SierraTwoRow, "sierra-two-row", kDiffusion, "error diffusion, two-row Sierra (1990): 7 neighbours, /16", kDiffusionSettings},
+    {DitherMethod::SierraLite, "sierra-lite", kDiffusion, "error diffusion, Sierra Lite (1990): 3 neighbours, /4", kDiffusionSettings},
 };
 // clang-format on
 
@@ -316,6 +325,17 @@ constexpr auto kMethodNames = [] {
 
 Result<DitherMethod> dither_method_by_name(std::string_view name) {
   return kMethodNames.parse(name);
+}
+
+bool dither_method_reads(DitherMethod method, DitherSetting setting) noexcept {
+  return (dither_method_info(method).settings & bit(setting)) != 0;
+}
+
+std::vector<std::string_view> dither_methods_reading(DitherSetting setting) {
+  std::vector<std::string_view> names;
+  for (const DitherMethodInfo& m : kMethods)
+    if (m.settings & bit(setting)) names.push_back(m.name);
+  return names;
 }
 
 std::optional<DiffusionKernelId> diffusion_kernel_of(DitherMethod method) noexcept {

@@ -204,6 +204,17 @@ TEST_F(Dither, GreyFormatsAreJudgedAgainstTheOriginalsGrey) {
   EXPECT_LT(four_bits, 2.0);  // a colour reference would count the lost colour: over 10
 }
 
+// An option the method would not read is refused with the methods that
+// would, from the library's method table.
+TEST_F(Dither, AnOptionForAnotherMethodNamesTheMethodsThatReadIt) {
+  const Outcome r = run(
+      {"image", ppm().string(), (dir_ / "x.png").string(), "--dither", "bayer8", "--serpentine"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "colourconv: --serpentine goes with --dither floyd-steinberg, jarvis-judice-ninke, "
+            "stucki, atkinson, burkes, sierra, sierra-two-row or sierra-lite\n");
+}
+
 // One line on stderr, exit 2, no output file left.
 TEST_F(Dither, BadInputIsOneLineAndLeavesNothing) {
   const fs::path in = ppm();

@@ -919,5 +919,28 @@ TEST(DitherNames, ImageMagicksSpellingsAreOurs) {
             "unknown palette match 'xyz': expected gamma-rgb, linear-rgb, rgb, oklab or lab");
 }
 
+// Which options a method reads is data on the method table: error diffusion
+// reads the scan and the amount, and each ordered method with a parameter
+// reads its own.
+TEST(DitherNames, TheMethodTableSaysWhichOptionsEachMethodReads) {
+  for (const DitherMethodInfo& m : dither_methods()) {
+    const bool diffusion = m.family == DitherFamily::ErrorDiffusion;
+    EXPECT_EQ(dither_method_reads(m.method, DitherSetting::Serpentine), diffusion) << m.name;
+    EXPECT_EQ(dither_method_reads(m.method, DitherSetting::Amount), diffusion) << m.name;
+    EXPECT_EQ(dither_method_reads(m.method, DitherSetting::HalftoneSize),
+              m.method == DitherMethod::Halftone)
+        << m.name;
+    EXPECT_EQ(dither_method_reads(m.method, DitherSetting::Screen),
+              m.method == DitherMethod::Screen)
+        << m.name;
+    EXPECT_EQ(dither_method_reads(m.method, DitherSetting::BlueNoise),
+              m.method == DitherMethod::BlueNoise)
+        << m.name;
+  }
+  EXPECT_EQ(dither_methods_reading(DitherSetting::HalftoneSize),
+            (std::vector<std::string_view>{"halftone"}));
+  EXPECT_EQ(dither_methods_reading(DitherSetting::Serpentine).size(), 8u);
+}
+
 }  // namespace
 }  // namespace colourconv::fb

@@ -175,11 +175,23 @@ enum class DitherMethod : std::uint8_t {
 
 enum class DitherFamily : std::uint8_t { Ordered, ErrorDiffusion };
 
+// The DitherOptions that only some methods read. Which method reads which
+// is data on the method table: `colourconv image` refuses an option given for
+// a method that would not read it, and names the methods that would.
+enum class DitherSetting : std::uint8_t {
+  Serpentine,    // serpentine
+  Amount,        // amount
+  HalftoneSize,  // halftone_size
+  Screen,        // screen
+  BlueNoise,     // blue_noise_size, blue_noise_seed
+};
+
 struct DitherMethodInfo {
   DitherMethod method;
   std::string_view name;  // "floyd-steinberg": what scripts pass
   DitherFamily family;
   std::string_view help;  // one line, for `colourconv list` and --help
+  std::uint8_t settings;  // bit 1 << DitherSetting for each setting it reads
 };
 
 // Every method, in DitherMethod order.
@@ -187,6 +199,9 @@ std::span<const DitherMethodInfo> dither_methods() noexcept;
 const DitherMethodInfo& dither_method_info(DitherMethod method) noexcept;
 // A method by name, case-insensitive; the error lists every name.
 Result<DitherMethod> dither_method_by_name(std::string_view name);
+// Whether `method` reads `setting`; the names of the methods that do.
+bool dither_method_reads(DitherMethod method, DitherSetting setting) noexcept;
+std::vector<std::string_view> dither_methods_reading(DitherSetting setting);
 // The kernel of an error-diffusion method; nothing for an ordered one.
 std::optional<DiffusionKernelId> diffusion_kernel_of(DitherMethod method) noexcept;
 
