@@ -44,8 +44,8 @@ TEST(KdTree, TwoNearestIsTheNearestAndTheLeastDistanceOfTheOthers) {
       ASSERT_EQ(std::bit_cast<std::uint32_t>(got.second), std::bit_cast<std::uint32_t>(second))
           << n;
     }
-    const NearestTwo at_tie = tree.nearest_two(points[5]);
     if (n >= 7) {
+      const NearestTwo at_tie = tree.nearest_two(points[5]);
       EXPECT_EQ(at_tie.nearest.index, 3u);
       EXPECT_EQ(at_tie.second, 0.0f);
     }
