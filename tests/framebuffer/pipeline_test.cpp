@@ -256,9 +256,9 @@ TEST(PipelineFloatRoute, DecodingCodesByTableIsTheTransformsOwnDecoding) {
     const Pipeline plan = *Pipeline::make(ImageDescription::of(std::as_const(src).view()),
                                           ImageDescription::of(std::as_const(dst).view()));
     EXPECT_EQ(plan.path(), "general/float");
-    EXPECT_EQ(plan.ops(), (std::vector<std::string>{"unpack:" + std::string(f.name),
-                                                    "decode-codes-by-table", "transform",
-                                                    "pack:RGBA32F"}));
+    EXPECT_EQ(plan.ops(),
+              (std::vector<std::string>{"unpack:" + std::string(f.name), "decode-codes-by-table",
+                                        "transform", "pack:RGBA32F"}));
     ASSERT_TRUE(convert(plan, std::as_const(src).view(), dst.view()));
     const detail::RowCodec& codec = detail::row_codec(f);
     std::vector<float> rgba(4 * 256), in(3 * 256), want(3 * 256);
