@@ -234,6 +234,14 @@ std::uint8_t NearestColour::nearest8(std::uint8_t r, std::uint8_t g,
   return plan_->nearest8(r, g, b);
 }
 
+std::uint8_t NearestColour::nearest8(std::uint8_t r, std::uint8_t g, std::uint8_t b,
+                                     const std::array<float, 3>& coordinates) const noexcept {
+  const Plan& p = *plan_;
+  if (p.entries.empty()) return 0;
+  const int e = p.exact_match(r, g, b);
+  return e >= 0 ? static_cast<std::uint8_t>(e) : p.search(coordinates);
+}
+
 std::uint8_t NearestColour::nearest(float r, float g, float b) const noexcept {
   std::uint8_t cr, cg, cb;
   if (detail::is_code8(r, cr) && detail::is_code8(g, cg) && detail::is_code8(b, cb))

@@ -9,7 +9,6 @@
 
 #include "colourconv/difference/delta_e.hpp"
 #include "colourconv/name_table.hpp"
-#include "detail/kd_tree.hpp"
 #include "detail/match_coordinates.hpp"
 #include "detail/quantisers.hpp"
 #include "detail/rgb888.hpp"
@@ -103,31 +102,20 @@ Histogram histogram(ConstImageView rgb, const detail::MatchCoordinates& m, bool 
   return h;
 }
 
-// Each distinct colour's palette entry, by NearestColour's rules (an entry
-// of exactly that colour, the lowest-indexed; else the first of least float
-// squared distance), over the colours' own coordinates: the k-d tree search
-// NearestColour makes, without its table of every 8-bit colour.
+// Each distinct colour's palette entry: NearestColour's answer from the
+// colours' own coordinates (the k-d tree search, without its table of every
+// 8-bit colour, which a photograph's scattered colours would fill cell by
+// cell for a few colours each).
 std::vector<std::uint8_t> nearest_entries(std::span<const WeightedColour> colours,
-                                          const Palette& palette, const detail::MatchCoordinates& m,
-                                          unsigned threads) {
-  std::vector<detail::Point3> points;
-  std::vector<std::uint32_t> exact;  // code << 8 | index, sorted: lowest index first
-  for (std::size_t i = 0; i < palette.size(); ++i) {
-    const Rgba8& e = palette[i];
-    points.push_back(m.from8(e.r, e.g, e.b));
-    exact.push_back(pack(e) << 8 | static_cast<std::uint32_t>(i));
-  }
-  std::sort(exact.begin(), exact.end());
-  const detail::KdTree tree(points);
+                                          const Palette& palette, const RgbSpace& space,
+                                          MatchSpace match, unsigned threads) {
+  const NearestColour nearest(palette, space, match);
   std::vector<std::uint8_t> out(colours.size());
   detail::run_strips(
       (colours.size() + kBlock - 1) / kBlock, threads, [&](std::size_t b0, std::size_t b1) {
         for (std::size_t i = b0 * kBlock; i < std::min(colours.size(), b1 * kBlock); ++i) {
-          const std::uint32_t key = colours[i].packed << 8;
-          const auto it = std::lower_bound(exact.begin(), exact.end(), key);
-          out[i] = static_cast<std::uint8_t>(it != exact.end() && (*it >> 8) == colours[i].packed
-                                                 ? *it & 0xFF
-                                                 : tree.nearest(colours[i].x).index);
+          const Rgba8 c = unpack(colours[i].packed);
+          out[i] = nearest.nearest8(c.r, c.g, c.b, colours[i].x);
         }
       });
   return out;
@@ -317,7 +305,8 @@ Result<Quantisation> quantise(ConstImageView image, const QuantiseOptions& optio
   quality.iterations = iterations;
   quality.mean_delta_E_2000 = quality.p95_delta_E_2000 = quality.max_delta_E_2000 = NAN;
   if (!options.report_quality && !options.map_image) return q;
-  const std::vector<std::uint8_t> entry_of = nearest_entries(all, q.palette, m, options.threads);
+  const std::vector<std::uint8_t> entry_of =
+      nearest_entries(all, q.palette, space, options.space, options.threads);
   if (options.report_quality) {
     quality = measure(all, entry_of, q.palette, space, options.threads);
     quality.iterations = iterations;

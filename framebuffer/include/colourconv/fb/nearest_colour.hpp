@@ -67,6 +67,11 @@ class NearestColour {
   // are accepted and go through the formulas).
   std::uint8_t nearest(float r, float g, float b) const noexcept;
   std::uint8_t nearest8(std::uint8_t r, std::uint8_t g, std::uint8_t b) const noexcept;
+  // nearest8(r, g, b) for a caller that holds the colour's coordinates
+  // already (coordinates(r / 255.0f, …), or the matching space's own for
+  // 8-bit codes): rule 1, then the k-d tree, without the 8-bit table.
+  std::uint8_t nearest8(std::uint8_t r, std::uint8_t g, std::uint8_t b,
+                        const std::array<float, 3>& coordinates) const noexcept;
 
   // The definition the fast searches are tested against, as a loop over
   // every entry (rule 1, then rule 2 above). For tests and benchmarks.
