@@ -229,11 +229,12 @@ int run(const Options& o) {
       take(compositor.run(v, y0));
       take(out.write_rows(v));
     }
+    wait_for_fg(with_fg ? fg_image.height() : 0);  // all of FG: a bad file is refused whole
     written = take(out.finish());
   } else {
     // The file stores another format (write_image converts): the whole image.
     Image whole = take(bg.read_rest());
-    wait_for_fg(fg_rows_for(h));
+    wait_for_fg(with_fg ? fg_image.height() : 0);
     take(compositor.run(whole.view(), 0));
     written = take(write_image(out_name, std::as_const(whole).view(), write_options));
   }

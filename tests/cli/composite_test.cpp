@@ -176,8 +176,14 @@ TEST_F(Composite, HelpExplainsTheOptionsAndListsTheOperators) {
 TEST_F(Composite, BadInputIsOneLineAndLeavesNothing) {
   const fs::path fg = png("fg", 2, 2, kHalfRed), bg = png("bg", 3, 3, kBlue);
   const fs::path not_png = write("text.png", "this is not a PNG");
+  // A foreground cut short where its rows fall below the background: the
+  // rows the composite uses are whole, and the file is refused all the same.
+  const fs::path tall = png("tall", 3, 200, kHalfRed);
+  const std::string tall_bytes = read_file(tall);
+  const fs::path cut = write("cut.png", tall_bytes.substr(0, tall_bytes.size() * 3 / 4));
   const std::string out = (dir_ / "x.png").string();
   const std::vector<std::vector<std::string>> cases = {
+      {"composite", cut.string(), bg.string(), out},
       {"composite", fg.string(), bg.string(), out, "--op", "multiply"},
       {"composite", bg.string(), out, "--colour", "#ff0000", "--offset", "1,1"},
       {"composite", fg.string(), bg.string(), out, "--offset", "1"},
@@ -207,8 +213,8 @@ TEST_F(Composite, BadInputIsOneLineAndLeavesNothing) {
     EXPECT_TRUE(r.out.empty()) << joined;
   }
   for (const std::string& name : files())
-    EXPECT_TRUE(name == "fg.png" || name == "bg.png" || name == "text.png" || name == "stdin.txt" ||
-                name == "out" || name == "err")
+    EXPECT_TRUE(name == "fg.png" || name == "bg.png" || name == "text.png" || name == "tall.png" ||
+                name == "cut.png" || name == "stdin.txt" || name == "out" || name == "err")
         << "left behind: " << name;
 }
 
