@@ -14,13 +14,13 @@ namespace {
 using namespace colourconv::fb;
 
 struct Options {
-  std::vector<std::string> files;
+  std::string reference, test;
   OutputOptions output;
 };
 
 int run(const Options& o) {
-  const std::string& ref_name = o.files[0];
-  const std::string& test_name = o.files[1];
+  const std::string& ref_name = o.reference;
+  const std::string& test_name = o.test;
   // read_image names the file in its messages.
   const ImageFile ref = take(read_image(ref_name));
   const ImageFile test = take(read_image(test_name));
@@ -50,9 +50,11 @@ Command compare_command() {
           "and maximum",
           [](CLI::App& app) -> Action {
             auto o = std::make_shared<Options>();
-            app.add_option("FILES", o->files,
-                           "REFERENCE TEST: two image files of the same size, any formats")
-                ->expected(2)
+            app.add_option("REFERENCE", o->reference, "The image file to compare against")
+                ->type_name("FILE")
+                ->required();
+            app.add_option("TEST", o->test,
+                           "The image file compared, of REFERENCE's size, in any format")
                 ->type_name("FILE")
                 ->required();
             add_output_options(app, o->output);
