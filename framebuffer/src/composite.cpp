@@ -441,6 +441,20 @@ void composite_row(CompositeOperator op, std::span<const std::uint8_t> fg,
 
 // --- images ------------------------------------------------------------------------
 
+// The general path in the 8-bit working form or in float, `path` set to its
+// name; rows(T{}) makes the foreground's rows in that form.
+template <class MakeRows>
+Result<RowsRunner> general_path(bool eight_bit, const MakeRows& rows, const ImageDescription& bg,
+                                const CompositeReport& area, const CompositeOptions& o,
+                                std::string& path) {
+  if (eight_bit) {
+    path = std::string(Working<std::uint8_t>::name);
+    return general<std::uint8_t>(rows(std::uint8_t{}), bg, area, o);
+  }
+  path = std::string(Working<float>::name);
+  return general<float>(rows(float{}), bg, area, o);
+}
+
 struct Compositor::Impl {
   CompositeReport report;
   ImageDescription bg;
@@ -493,18 +507,14 @@ Result<Compositor> Compositor::make(ConstImageView fg, const ImageDescription& b
   const std::size_t fy_minus_y = sy.fg_first - sy.bg_first;
   // One predicate for the fast path and the 8-bit general path: encoded
   // values, or linear light where bg's transfer function is the identity.
-  Result<RowsRunner> run =
-      encoded && eight_bit_working(fg.format(), bg)
-          ? general<std::uint8_t>(
-                image_rows<std::uint8_t>(fg, bg.space, sx.fg_first, fy_minus_y, sx.length, o), bg,
-                impl->report, o)
-          : general<float>(image_rows<float>(fg, bg.space, sx.fg_first, fy_minus_y, sx.length, o),
-                           bg, impl->report, o);
+  Result<RowsRunner> run = general_path(
+      encoded && eight_bit_working(fg.format(), bg),
+      [&]<class T>(T) {
+        return image_rows<T>(fg, bg.space, sx.fg_first, fy_minus_y, sx.length, o);
+      },
+      bg, impl->report, o, impl->report.path);
   if (!run) return run.error();
   impl->run = std::move(*run);
-  impl->report.path = encoded && eight_bit_working(fg.format(), bg)
-                          ? std::string(Working<std::uint8_t>::name)
-                          : std::string(Working<float>::name);
   return Compositor(std::move(impl));
 }
 
@@ -521,15 +531,11 @@ Result<Compositor> Compositor::make(const RgbaF& colour, const ImageDescription&
   impl->report = {"", 0, 0, bg_width, bg_height};
   const bool eight_bit = (o.domain == Domain::Encoded || bg.space.transfer.is_linear()) &&
                          fits_8_bits(bg.format) && !straight_alpha(bg);
-  Result<RowsRunner> run =
-      eight_bit
-          ? general<std::uint8_t>(colour_rows<std::uint8_t>(colour, bg.space, bg_width, o), bg,
-                                  impl->report, o)
-          : general<float>(colour_rows<float>(colour, bg.space, bg_width, o), bg, impl->report, o);
+  Result<RowsRunner> run = general_path(
+      eight_bit, [&]<class T>(T) { return colour_rows<T>(colour, bg.space, bg_width, o); }, bg,
+      impl->report, o, impl->report.path);
   if (!run) return run.error();
   impl->run = std::move(*run);
-  impl->report.path =
-      eight_bit ? std::string(Working<std::uint8_t>::name) : std::string(Working<float>::name);
   return Compositor(std::move(impl));
 }
 
