@@ -484,8 +484,9 @@ Result<Compositor> Compositor::make(ConstImageView fg, const ImageDescription& b
     if (const auto fast = detail::find_src_over_kernel(fg.format(), bg.format, o.simd)) {
       const unsigned threads = o.convert.threads;
       const auto kernel = fast->kernel;
-      impl->run = [fg, sx, sy, threads, kernel](const ImageView& rows,
-                                                std::size_t first_row) -> Result<bool> {
+      const std::size_t bg_bytes = bg.format.bits_per_pixel / 8;
+      impl->run = [fg, sx, sy, threads, kernel, bg_bytes](const ImageView& rows,
+                                                          std::size_t first_row) -> Result<bool> {
         const std::size_t y0 = std::max(sy.bg_first, first_row),
                           y1 = std::min(sy.bg_first + sy.length, first_row + rows.height());
         if (y0 >= y1) return true;
@@ -495,7 +496,7 @@ Result<Compositor> Compositor::make(ConstImageView fg, const ImageDescription& b
           for (std::size_t y = y0 + begin * rows_per_strip;
                y < std::min(y1, y0 + end * rows_per_strip); ++y)
             kernel(fg.row(y - sy.bg_first + sy.fg_first) + 4 * sx.fg_first,
-                   rows.row(y - first_row) + 4 * sx.bg_first, sx.length);
+                   rows.row(y - first_row) + bg_bytes * sx.bg_first, sx.length);
         });
         return true;
       };

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <string>
 #include <vector>
@@ -594,14 +595,14 @@ TEST(CompositeImages, EveryBackgroundFormat) {
 
 // The fast path (AVX2 and its scalar loop) writes the bytes of the general
 // path, for straight and pre-multiplied foregrounds onto pre-multiplied
-// backgrounds (a straight background composites in float), both channel
-// orders, every width 1–41 (every vector tail), offsets, and every
-// (colour, α) pair of bytes.
+// backgrounds (a straight background composites in float) and opaque
+// three-byte ones, both channel orders, every width 1–41 (every vector
+// tail) and widths about 256, offsets, and every (colour, α) pair of bytes.
 TEST(CompositeImages, FastPathEqualsGeneralPath) {
-  const std::vector<std::pair<PixelFormat, PixelFormat>> pairs = {{RGBA8888_PRE, RGBA8888_PRE},
-                                                                  {RGBA8888, RGBA8888_PRE},
-                                                                  {BGRA8888_PRE, BGRA8888_PRE},
-                                                                  {BGRA8888, BGRA8888_PRE}};
+  const std::vector<std::pair<PixelFormat, PixelFormat>> pairs = {
+      {RGBA8888_PRE, RGBA8888_PRE}, {RGBA8888, RGBA8888_PRE}, {BGRA8888_PRE, BGRA8888_PRE},
+      {BGRA8888, BGRA8888_PRE},     {RGBA8888, RGB888},       {RGBA8888_PRE, RGB888},
+      {BGRA8888, BGR888},           {BGRA8888_PRE, BGR888}};
   std::vector<SimdLevel> levels = {SimdLevel::Scalar};
   if (cpu_simd_level() != SimdLevel::Scalar) levels.push_back(SimdLevel::AVX2);
   for (const auto& [ff, bf] : pairs) {
@@ -609,8 +610,13 @@ TEST(CompositeImages, FastPathEqualsGeneralPath) {
     // Random bytes: pre-multiplied inputs include invalid colours above α.
     // Backgrounds with random alpha, opaque,
     // and opaque but for one pixel in 9.
-    for (std::size_t w = 1; w <= 41; ++w)
-      for (int alpha = 0; alpha < 3; ++alpha) {
+    const bool bg_alpha = bf.alpha != AlphaKind::None;
+    // Every width to 41, and about the opaque kernel's blocks of 256.
+    std::vector<std::size_t> widths(41);
+    std::iota(widths.begin(), widths.end(), std::size_t{1});
+    widths.insert(widths.end(), {255, 256, 257, 600});
+    for (const std::size_t w : widths)
+      for (int alpha = 0; alpha < (bg_alpha ? 3 : 1); ++alpha) {
         const Image fg = random_image(ff, w, 3, 4);
         Image bg = random_image(bf, w + 5, 4, 2);
         if (alpha > 0)
@@ -645,6 +651,7 @@ TEST(CompositeImages, FastPathEqualsGeneralPath) {
         p[3] = std::byte(y);
       }
     for (const bool opaque : {false, true}) {
+      if (opaque && !bg_alpha) continue;
       Image bg = random_image(bf, 256, 256, 0);
       if (opaque)
         for (std::size_t i = 3; i < bg.bytes().size(); i += 4) bg.bytes()[i] = std::byte{255};

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <numeric>
 #include <vector>
 
@@ -121,6 +122,30 @@ TEST(Image, StorageIsZeroedPaddingIncluded) {
   ASSERT_TRUE(image);
   EXPECT_EQ(image->bytes().size(), 36u);
   EXPECT_TRUE(std::all_of(image->bytes().begin(), image->bytes().end(),
+                          [](std::byte b) { return b == std::byte{0}; }));
+}
+
+// Storage of 2 MiB or more comes from the huge-page allocator: on a 2 MiB
+// boundary, zeroed like any other, and copied and moved whole.
+TEST(Image, LargeStorageIsOnAHugePageBoundaryZeroedAndCopiedWhole) {
+  auto image = Image::make(1024, 1024, RGBA8888);  // 4 MiB
+  ASSERT_TRUE(image);
+  const auto address = reinterpret_cast<std::uintptr_t>(image->bytes().data());
+  EXPECT_EQ(address % (std::uintptr_t{2} << 20), 0u);
+  EXPECT_TRUE(std::all_of(image->bytes().begin(), image->bytes().end(),
+                          [](std::byte b) { return b == std::byte{0}; }));
+  std::iota(reinterpret_cast<unsigned char*>(image->bytes().data()),
+            reinterpret_cast<unsigned char*>(image->bytes().data() + image->bytes().size()),
+            static_cast<unsigned char>(0));
+  const Image copy = *image;
+  EXPECT_TRUE(std::equal(copy.bytes().begin(), copy.bytes().end(), image->bytes().begin(),
+                         image->bytes().end()));
+  const Image moved = std::move(*image);
+  EXPECT_EQ(moved.bytes()[4097], std::byte{4097 % 256});
+  // Below 2 MiB the storage is ordinary memory, still zeroed.
+  auto small = Image::make(100, 100, RGBA8888);
+  ASSERT_TRUE(small);
+  EXPECT_TRUE(std::all_of(small->bytes().begin(), small->bytes().end(),
                           [](std::byte b) { return b == std::byte{0}; }));
 }
 

@@ -2,6 +2,7 @@
 
 #include <immintrin.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "colourconv/fb/composite.hpp"
@@ -71,18 +72,48 @@ __attribute__((target("avx2"))) void src_over_avx2(const std::byte* fg, std::byt
   src_over_scalar<FgPre>(fg + 4 * x, bg + 4 * x, width - x);
 }
 
+// --- an opaque three-byte background -----------------------------------------
+
+// An opaque background is a pre-multiplied one whose alpha is 255, and
+// src-over onto it leaves alpha 255, where un-pre-multiplying changes
+// nothing: so the four-byte kernel runs on the row widened, a block at a
+// time, and the colour bytes are taken back.
+template <SrcOverKernel Four>
+void src_over_opaque(const std::byte* fg, std::byte* bg, std::size_t width) noexcept {
+  constexpr std::size_t kBlock = 256;
+  alignas(64) std::byte wide[4 * kBlock];
+  for (std::size_t x = 0; x < width; x += kBlock) {
+    const std::size_t n = std::min(kBlock, width - x);
+    std::byte* b = bg + 3 * x;
+    for (std::size_t i = 0; i < n; ++i) {
+      wide[4 * i] = b[3 * i], wide[4 * i + 1] = b[3 * i + 1], wide[4 * i + 2] = b[3 * i + 2];
+      wide[4 * i + 3] = std::byte{255};
+    }
+    Four(fg + 4 * x, wide, n);
+    for (std::size_t i = 0; i < n; ++i)
+      b[3 * i] = wide[4 * i], b[3 * i + 1] = wide[4 * i + 1], b[3 * i + 2] = wide[4 * i + 2];
+  }
+}
+
 struct Kernels {
   SrcOverKernel scalar, avx2;
 };
 
-template <bool FgPre>
+template <bool FgPre, bool OpaqueBg>
 constexpr Kernels kernels() {
-  return {src_over_scalar<FgPre>, src_over_avx2<FgPre>};
+  if constexpr (OpaqueBg)
+    return {src_over_opaque<src_over_scalar<FgPre>>, src_over_opaque<src_over_avx2<FgPre>>};
+  else
+    return {src_over_scalar<FgPre>, src_over_avx2<FgPre>};
 }
 
-bool takes(const PixelFormat& f) {
+bool four_bytes(const PixelFormat& f) {
   using namespace formats;
   return f == RGBA8888 || f == BGRA8888 || f == RGBA8888_PRE || f == BGRA8888_PRE;
+}
+
+bool opaque_three_bytes(const PixelFormat& f) {
+  return f == formats::RGB888 || f == formats::BGR888;
 }
 
 std::string lower(std::string_view s) {
@@ -95,12 +126,15 @@ std::string lower(std::string_view s) {
 
 std::optional<SrcOverPath> find_src_over_kernel(const PixelFormat& fg, const PixelFormat& bg,
                                                 SimdLevel level) {
-  if (!takes(fg) || !takes(bg)) return std::nullopt;
+  const bool opaque = opaque_three_bytes(bg);
+  if (!four_bytes(fg) || !(four_bytes(bg) || opaque)) return std::nullopt;
   // The same colour order: R at byte 0 on both sides, or B on both.
   if (fg.fields[0].channel != bg.fields[0].channel) return std::nullopt;
   // A straight background composites in float (composite.hpp).
-  if (bg.alpha != AlphaKind::Premultiplied) return std::nullopt;
-  const Kernels k = fg.alpha == AlphaKind::Premultiplied ? kernels<true>() : kernels<false>();
+  if (!opaque && bg.alpha != AlphaKind::Premultiplied) return std::nullopt;
+  const bool pre = fg.alpha == AlphaKind::Premultiplied;
+  const Kernels k = opaque ? (pre ? kernels<true, true>() : kernels<false, true>())
+                           : (pre ? kernels<true, false>() : kernels<false, false>());
   SimdLevel have = cpu_simd_level();
   if (level != SimdLevel::Best && level < have) have = level;
   // AVX-512 machines run the AVX2 kernel: it is bound by memory (about 80 %

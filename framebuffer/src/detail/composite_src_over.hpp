@@ -1,6 +1,7 @@
 // The row kernels behind composite()'s fast path: 8-bit src-over of a row of
 // RGBA8888 or BGRA8888 pixels, straight or pre-multiplied, onto a row of the
-// same channel order pre-multiplied (alpha the 4th byte). The scalar loop is
+// same channel order pre-multiplied (alpha the 4th byte) or opaque (RGB888,
+// BGR888). The scalar loop is
 // the general path's arithmetic pixel by pixel (premultiply exactly, then
 // src-over); the AVX2 loop writes the same bytes (tested). A straight-alpha
 // background is not taken: composite() works on it in float, because the
@@ -17,7 +18,8 @@
 
 namespace colourconv::fb::detail {
 
-// bg[x] = fg[x] over bg[x] for `width` pixels.
+// bg[x] = fg[x] over bg[x] for `width` pixels (bg's pixels of its format's
+// size: 4 or 3 bytes).
 using SrcOverKernel = void (*)(const std::byte* fg, std::byte* bg, std::size_t width) noexcept;
 
 struct SrcOverPath {

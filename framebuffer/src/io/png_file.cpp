@@ -160,12 +160,13 @@ bool write_header(png_structp png, png_infop info, const WriteArgs* a) {
 // The image data is made by PngIdatEncoder and written as IDAT chunks; the
 // file then ends with IEND (no chunk follows the data: png_write_end would
 // write only IEND, and refuses to when libpng has not made the IDATs itself).
-bool write_chunks(png_structp png, const std::vector<std::vector<std::uint8_t>>& idat, bool end) {
+bool write_chunks(png_structp png, const std::vector<std::span<const std::uint8_t>>& idat,
+                  bool end) {
   if (setjmp(png_jmpbuf(png))) return false;
   // A chunk holds less than 2^31 bytes (PNG §5.3): a segment's bytes go in
   // chunks of at most 1 GiB.
   constexpr std::size_t kChunk = std::size_t{1} << 30;
-  for (const std::vector<std::uint8_t>& data : idat)
+  for (const std::span<const std::uint8_t> data : idat)
     for (std::size_t at = 0; at < data.size(); at += kChunk)
       png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), data.data() + at,
                       std::min(kChunk, data.size() - at));
@@ -468,9 +469,10 @@ Result<bool> PngRowWriter::write_rows(const ConstImageView& rows) {
   if (s.written + n > s.height || rows.width() != s.width)
     return Error{prefix(s.name) + "rows given beyond the image"};
   for (std::size_t y = 0; y < n; ++y) s.idat->add_row(rows.row(y));
-  if (s.idat->failed()) return Error{prefix(s.name) + "cannot compress the PNG (out of memory)"};
   s.written += n;
-  if (!write_chunks(s.writer.png(), s.idat->output(), s.written == s.height))
+  const std::vector<std::span<const std::uint8_t>> idat = s.idat->output();
+  if (s.idat->failed()) return Error{prefix(s.name) + "cannot compress the PNG (out of memory)"};
+  if (!write_chunks(s.writer.png(), idat, s.written == s.height))
     return Error{prefix(s.name) + "cannot write the PNG (libpng: " + s.messages.error + ")"};
   return true;
 }

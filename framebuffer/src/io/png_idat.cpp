@@ -30,21 +30,14 @@ std::uint64_t signed_sum(const std::uint8_t* __restrict v, std::size_t n) noexce
   return sum;
 }
 
-void append_be32(std::vector<std::uint8_t>& out, std::uint32_t v) {
-  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(v >> shift));
-}
-
-// libpng's choice of filter for one row (the header says which), written
-// to out[0] (the filter type) and out[1 … n]; `b` is the row above, `x`
-// this one.
-void filter_row(const std::uint8_t* __restrict b, const std::uint8_t* __restrict x,
-                std::uint8_t* __restrict out, std::size_t n, std::size_t bpp, bool adaptive,
-                std::vector<std::uint8_t> (&trial)[5]) {
-  if (!adaptive) {
-    out[0] = None;
-    std::memcpy(out + 1, x, n);
-    return;
-  }
+// libpng's choice of filter for one row (the header says which), in
+// place: `row` is the filter type's byte, then the row's n bytes, which the
+// filtered ones replace; `b` is the row above, unfiltered.
+void filter_row(const std::uint8_t* __restrict b, std::uint8_t* __restrict row, std::size_t n,
+                std::size_t bpp, bool adaptive, std::vector<std::uint8_t> (&trial)[5]) {
+  row[0] = None;
+  if (!adaptive) return;
+  const std::uint8_t* __restrict x = row + 1;
   std::uint8_t* __restrict sub = trial[Sub].data();
   std::uint8_t* __restrict up = trial[Up].data();
   std::uint8_t* __restrict avg = trial[Average].data();
@@ -79,48 +72,87 @@ void filter_row(const std::uint8_t* __restrict b, const std::uint8_t* __restrict
     const std::uint64_t sum = signed_sum(trial[f].data(), n);
     if (sum < least) least = sum, best = f;
   }
-  out[0] = best;
-  std::memcpy(out + 1, best == None ? x : trial[best].data(), n);
+  row[0] = best;
+  if (best != None) std::memcpy(row + 1, trial[best].data(), n);
 }
 
 }  // namespace
 
+// A deflate state, made once and reset for every segment it compresses: a
+// fresh one is 256 KiB, handed back to the system when it is freed, and
+// faulting it in again for every segment cost a tenth of a PNG's encoding
+// time. The encoder keeps one for each thread that compresses at once.
+struct PngIdatEncoder::Deflater {
+  Deflater() = default;
+  Deflater(const Deflater&) = delete;
+  Deflater& operator=(const Deflater&) = delete;
+  ~Deflater() {
+    if (ready) deflateEnd(&z);
+  }
+  // Ready for a new raw deflate stream.
+  bool begin(bool adaptive) {
+    if (ready) return deflateReset(&z) == Z_OK;
+    ready = deflateInit2(&z, kLevel, Z_DEFLATED, -15, 8,
+                         adaptive ? Z_FILTERED : Z_DEFAULT_STRATEGY) == Z_OK;
+    return ready;
+  }
+  z_stream z{};
+  bool ready = false;
+};
+
 struct PngIdatEncoder::Segment {
-  // The row before the dictionary's rows (zeros before the image), the
-  // dictionary's rows, then the segment's own rows, unfiltered.
-  std::vector<std::uint8_t> raw;
+  // Rows at a stride of one byte more than a row, the byte before each row
+  // kept for its filter type: the row before the dictionary's rows (zeros
+  // before the image), the dictionary's rows, then the segment's own rows.
+  // They are filtered in place. A segment is used again for a later one and
+  // keeps its buffers, which only grow (so they are not cleared again).
+  std::vector<std::uint8_t> rows_buffer;
   std::size_t dictionary = 0, rows = 0;
-  bool last = false;
-  // Made by the task (the buffers are kept when the segment is used again):
-  std::vector<std::uint8_t> filtered;
-  std::vector<std::uint8_t> compressed;
-  std::size_t filtered_bytes = 0;
+  bool first = false, last = false;
+  // Made by the task:
+  std::vector<std::uint8_t> trial[5], above[2];
+  std::vector<std::uint8_t> compressed;  // the first `compressed_bytes` of it
+  std::size_t filtered_bytes = 0, compressed_bytes = 0;
   std::uint32_t adler = 1;
   bool ok = false;
   std::atomic<bool> done{false};
 
-  // Filters the rows, takes the dictionary from the first `dictionary` of
-  // them, and deflates the rest.
-  void run(std::size_t n, std::size_t bpp, bool adaptive) {
+  static void grow(std::vector<std::uint8_t>& v, std::size_t n) {
+    if (v.size() < n) v.resize(n);
+  }
+
+  // The zlib header (first segment); filters the rows, the last first so
+  // that each row's filter sees the row above unfiltered; takes the
+  // dictionary from the first `dictionary` of them and deflates the rest.
+  void run(std::size_t n, std::size_t bpp, bool adaptive, Deflater& deflater) {
     const std::size_t stride = n + 1, all = dictionary + rows;
-    filtered.resize(all * stride);
-    std::vector<std::uint8_t> trial[5];
     if (adaptive)
-      for (std::vector<std::uint8_t>& t : trial) t.resize(n);
-    for (std::size_t r = 0; r < all; ++r)
-      filter_row(raw.data() + r * n, raw.data() + (r + 1) * n, filtered.data() + r * stride, n, bpp,
-                 adaptive, trial);
-    const std::uint8_t* input = filtered.data() + dictionary * stride;
+      for (std::vector<std::uint8_t>& t : trial) grow(t, n);
+    grow(above[0], n), grow(above[1], n);
+    std::uint8_t* const base = rows_buffer.data();
+    std::memcpy(above[0].data(), base + 1, n);
+    for (std::size_t r = 1; r <= all; ++r) {
+      std::uint8_t* row = base + r * stride;
+      std::memcpy(above[r & 1].data(), row + 1, n);
+      filter_row(above[(r - 1) & 1].data(), row, n, bpp, adaptive, trial);
+    }
+    const std::uint8_t* input = base + (1 + dictionary) * stride;
     filtered_bytes = rows * stride;
     const std::size_t dictionary_bytes = std::min(dictionary * stride, kWindow);
     adler = static_cast<std::uint32_t>(adler32_z(1, input, filtered_bytes));
-    z_stream z{};
-    if (deflateInit2(&z, kLevel, Z_DEFLATED, -15, 8, adaptive ? Z_FILTERED : Z_DEFAULT_STRATEGY) !=
-        Z_OK)
-      return;
-    ok = dictionary_bytes == 0 || deflateSetDictionary(&z, input - dictionary_bytes,
-                                                       static_cast<uInt>(dictionary_bytes)) == Z_OK;
-    compressed.resize(deflateBound(&z, filtered_bytes) + 64);
+    z_stream& z = deflater.z;
+    ok = deflater.begin(adaptive) &&
+         (dictionary_bytes == 0 ||
+          deflateSetDictionary(&z, input - dictionary_bytes, static_cast<uInt>(dictionary_bytes)) ==
+              Z_OK);
+    // Room for the stream's 2-byte header and 4-byte trailer around it.
+    constexpr std::size_t kHeader = 2, kTrailer = 4;
+    grow(compressed, deflateBound(&z, filtered_bytes) + 64);
+    compressed_bytes = 0;
+    if (first) {
+      compressed[0] = 0x78, compressed[1] = 0x9C;  // deflate, 32 KiB window (RFC 1950 §2.2)
+      compressed_bytes = kHeader;
+    }
     // zlib counts in 32 bits: the input goes in by the gibibyte (a row of a
     // huge image can be longer), the flush with its last part.
     constexpr std::size_t kPart = std::size_t{1} << 30;
@@ -133,11 +165,12 @@ struct PngIdatEncoder::Segment {
         fed += part;
       }
       const bool final_part = fed == filtered_bytes;
-      const std::size_t room = std::min(kPart, compressed.size() - z.total_out);
-      z.next_out = compressed.data() + z.total_out;
+      const std::size_t room = std::min(kPart, compressed.size() - kTrailer - compressed_bytes);
+      z.next_out = compressed.data() + compressed_bytes;
       z.avail_out = static_cast<uInt>(room);
       const int flush = !final_part ? Z_NO_FLUSH : last ? Z_FINISH : Z_SYNC_FLUSH;
       const int rc = deflate(&z, flush);
+      compressed_bytes += room - z.avail_out;
       if (rc == Z_STREAM_END) break;
       if (rc != Z_OK && rc != Z_BUF_ERROR) {
         ok = false;
@@ -145,10 +178,15 @@ struct PngIdatEncoder::Segment {
       }
       // A sync flush is complete when it leaves output room to spare.
       if (final_part && !last && z.avail_in == 0 && z.avail_out > 0) break;
-      if (z.total_out == compressed.size()) compressed.resize(compressed.size() * 2);
+      if (compressed_bytes + kTrailer == compressed.size())
+        compressed.resize(compressed.size() * 2);
     }
-    compressed.resize(ok ? z.total_out : 0);
-    deflateEnd(&z);
+  }
+
+  // The trailer: the Adler-32 of the whole stream, big-endian.
+  void append_adler(std::uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8)
+      compressed[compressed_bytes++] = static_cast<std::uint8_t>(v >> shift);
   }
 };
 
@@ -213,12 +251,19 @@ PngIdatEncoder::~PngIdatEncoder() {
 }
 
 std::unique_ptr<PngIdatEncoder::Segment> PngIdatEncoder::new_segment() {
-  if (spare_.empty()) return std::make_unique<Segment>();
+  // The segments handed out by output() have been written.
+  for (std::unique_ptr<Segment>& s : handed_out_) spare_.push_back(std::move(s));
+  handed_out_.clear();
+  if (spare_.empty()) {
+    auto s = std::make_unique<Segment>();
+    s->rows_buffer.reserve((1 + dictionary_rows_ + rows_per_segment_) * (row_bytes_ + 1));
+    return s;
+  }
   std::unique_ptr<Segment> s = std::move(spare_.back());
   spare_.pop_back();
-  s->raw.clear();
+  s->rows_buffer.clear();
   s->dictionary = s->rows = 0;
-  s->last = s->ok = false;
+  s->first = s->last = s->ok = false;
   s->filtered_bytes = 0;
   s->adler = 1;
   s->done.store(false, std::memory_order_relaxed);
@@ -228,14 +273,17 @@ std::unique_ptr<PngIdatEncoder::Segment> PngIdatEncoder::new_segment() {
 void PngIdatEncoder::add_row(const std::byte* row) {
   if (!open_) {
     open_ = new_segment();
-    open_->raw.assign(row_bytes_, 0);  // the row before the first
+    open_->first = true;
+    open_->rows_buffer.assign(row_bytes_ + 1, 0);  // the row before the first
   }
+  std::vector<std::uint8_t>& buffer = open_->rows_buffer;
   Segment& s = *open_;
-  const std::size_t at = s.raw.size();
+  buffer.push_back(None);
+  const std::size_t at = buffer.size();
   const auto* x = reinterpret_cast<const std::uint8_t*>(row);
-  s.raw.insert(s.raw.end(), x, x + row_bytes_);
+  buffer.insert(buffer.end(), x, x + row_bytes_);
   if (swap16_)
-    for (std::size_t i = at; i + 1 < at + row_bytes_; i += 2) std::swap(s.raw[i], s.raw[i + 1]);
+    for (std::size_t i = at; i + 1 < at + row_bytes_; i += 2) std::swap(buffer[i], buffer[i + 1]);
   ++s.rows, ++rows_in_;
   if (s.rows == rows_per_segment_ || rows_in_ == height_) close_segment();
 }
@@ -248,8 +296,9 @@ void PngIdatEncoder::close_segment() {
     // rows and the row before them.
     open_ = new_segment();
     open_->dictionary = std::min(dictionary_rows_, rows_in_);
-    const std::size_t bytes = (open_->dictionary + 1) * row_bytes_;
-    open_->raw.assign(closed->raw.end() - static_cast<std::ptrdiff_t>(bytes), closed->raw.end());
+    const std::size_t bytes = (open_->dictionary + 1) * (row_bytes_ + 1);
+    const std::vector<std::uint8_t>& from = closed->rows_buffer;
+    open_->rows_buffer.assign(from.end() - static_cast<std::ptrdiff_t>(bytes), from.end());
   }
   Segment* s = closed.get();
   flight_.push_back(std::move(closed));
@@ -270,8 +319,21 @@ void PngIdatEncoder::close_segment() {
   collect(flight_.size() >= 2 * std::size_t{workers_});
 }
 
-void PngIdatEncoder::compress(Segment& s) const {
-  s.run(row_bytes_, pixel_bytes_, adaptive_);
+void PngIdatEncoder::compress(Segment& s) {
+  std::unique_ptr<Deflater> deflater;
+  {
+    const std::lock_guard lock(deflaters_mutex_);
+    if (!deflaters_.empty()) {
+      deflater = std::move(deflaters_.back());
+      deflaters_.pop_back();
+    }
+  }
+  if (!deflater) deflater = std::make_unique<Deflater>();
+  s.run(row_bytes_, pixel_bytes_, adaptive_, *deflater);
+  {
+    const std::lock_guard lock(deflaters_mutex_);
+    deflaters_.push_back(std::move(deflater));
+  }
   s.done.store(true, std::memory_order_release);
   s.done.notify_all();
 }
@@ -294,23 +356,24 @@ void PngIdatEncoder::collect(bool wait) {
     if (!s.ok) failed_ = true;
     adler_ = static_cast<std::uint32_t>(
         adler32_combine(adler_, s.adler, static_cast<z_off_t>(s.filtered_bytes)));
-    std::vector<std::uint8_t> bytes;
-    if (!header_written_) {
-      bytes = {0x78, 0x9C};  // deflate, 32 KiB window, default level (RFC 1950 §2.2)
-      header_written_ = true;
-    }
-    bytes.insert(bytes.end(), s.compressed.begin(), s.compressed.end());
-    if (s.last) append_be32(bytes, adler_);
-    ready_.push_back(std::move(bytes));
-    spare_.push_back(std::move(flight_.front()));  // its buffers serve a later segment
+    if (s.last) s.append_adler(adler_);
+    ready_.push_back(std::move(flight_.front()));
     flight_.pop_front();
     wait = false;  // one segment waited for frees a worker
   }
 }
 
-std::vector<std::vector<std::uint8_t>> PngIdatEncoder::output() {
+std::vector<std::span<const std::uint8_t>> PngIdatEncoder::output() {
+  for (std::unique_ptr<Segment>& s : handed_out_) spare_.push_back(std::move(s));
+  handed_out_.clear();
   collect(rows_in_ == height_);
-  return std::exchange(ready_, {});
+  std::vector<std::span<const std::uint8_t>> bytes;
+  for (std::unique_ptr<Segment>& s : ready_) {
+    bytes.emplace_back(s->compressed.data(), s->compressed_bytes);
+    handed_out_.push_back(std::move(s));
+  }
+  ready_.clear();
+  return bytes;
 }
 
 }  // namespace colourconv::fb::io_detail

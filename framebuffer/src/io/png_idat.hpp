@@ -27,6 +27,8 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <mutex>
+#include <span>
 #include <vector>
 
 namespace colourconv::fb::io_detail {
@@ -45,21 +47,23 @@ class PngIdatEncoder {
   // The next row. A full segment starts its task; when every worker has
   // two, this waits for them.
   void add_row(const std::byte* row);
-  // The compressed bytes finished so far, in stream order, moved out: one
-  // vector a segment (the first begins with the zlib header; the last, once
-  // every row is in, ends with the Adler-32 trailer). After the last row
-  // this waits for every task, so the stream is complete.
-  std::vector<std::vector<std::uint8_t>> output();
+  // The compressed bytes finished since the last call, in stream order: one
+  // span a segment (the first begins with the zlib header; the last, once
+  // every row is in, ends with the Adler-32 trailer), valid until the next
+  // call of add_row() or output(), which use their buffers again. After the last row this waits for every task, so the
+  // stream is complete.
+  std::vector<std::span<const std::uint8_t>> output();
   // Whether zlib failed (out of memory): then output() is not a stream.
   bool failed() const noexcept { return failed_; }
 
   struct Segment;
+  struct Deflater;
 
  private:
   struct Tasks;
   std::unique_ptr<Segment> new_segment();
   void close_segment();
-  void compress(Segment& s) const;
+  void compress(Segment& s);
   void collect(bool wait);
 
   std::size_t row_bytes_, pixel_bytes_, height_;
@@ -71,10 +75,12 @@ class PngIdatEncoder {
   std::deque<std::unique_ptr<Segment>> flight_;  // started, in stream order
   std::vector<std::unique_ptr<Segment>> spare_;  // done with, for their buffers
   std::unique_ptr<Tasks> tasks_;
-  std::vector<std::vector<std::uint8_t>> ready_;
-  std::uint32_t adler_ = 1;  // of every filtered byte collected so far
+  std::mutex deflaters_mutex_;
+  std::vector<std::unique_ptr<Deflater>> deflaters_;  // not in use
+  std::vector<std::unique_ptr<Segment>> ready_;       // done, not yet handed out
+  std::vector<std::unique_ptr<Segment>> handed_out_;  // by the last output()
+  std::uint32_t adler_ = 1;                           // of every filtered byte collected so far
   bool failed_ = false;
-  bool header_written_ = false;
 };
 
 }  // namespace colourconv::fb::io_detail

@@ -69,7 +69,8 @@
 //   overflow to ±Inf where two huge colours are added.
 // - The fast path: src-over at opacity 1 in the Encoded domain of an
 //   RGBA8888 or BGRA8888 image (straight or _PRE) onto a pre-multiplied one
-//   of the same channel order and space runs a SIMD row kernel (AVX2) that
+//   or an opaque RGB888 or BGR888 one of the same channel order and space
+//   runs a SIMD row kernel (AVX2) that
 //   writes the bytes the general path writes (tested); CompositeOptions::
 //   fast_paths = false or simd = Scalar select the general path or the
 //   kernel's scalar loop.

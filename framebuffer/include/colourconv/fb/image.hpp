@@ -26,6 +26,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "colourconv/fb/page_allocator.hpp"
 #include "colourconv/fb/palette.hpp"
 #include "colourconv/fb/pixel_format.hpp"
 #include "colourconv/models/rgb_space.hpp"
@@ -158,7 +159,7 @@ class Image {
 
  private:
   ImageLayout layout_;
-  std::vector<std::byte> storage_;
+  std::vector<std::byte, PageAllocator<std::byte>> storage_;
   std::shared_ptr<const RgbSpace> space_;  // null: sRGB
   std::optional<Palette> palette_;
 };
