@@ -15,6 +15,7 @@
 #include "colourconv/fb/sample_rules.hpp"
 #include "colourconv/name_table.hpp"
 #include "detail/composite_src_over.hpp"
+#include "detail/pixel_codec.hpp"
 #include "detail/strips.hpp"
 
 namespace colourconv::fb {
@@ -187,26 +188,36 @@ using ForegroundRows = std::function<Result<bool>(std::size_t y, std::span<T> ou
 // Copies the segment's pixels (view pixels [first, pixels)) from `from`, a
 // row of `f` laid out as the segment's view, to their places in the image
 // row `to`, except those marked in `keep`; nothing else of `to` is written.
+// Whole bytes are copied; sub-byte pixels go through the format's codec: the
+// view starts on a byte, so the segment of `to` is unpacked as a row of its
+// own, the changed pixels replaced, and packed back (which keeps the bits
+// after its last pixel).
 void copy_changed(const PixelFormat& f, const std::byte* from, std::byte* to, const Segment& s,
                   const std::vector<bool>& keep) {
   const std::size_t bits = f.bits_per_pixel;
-  for (std::size_t i = s.first; i < s.pixels; ++i) {
-    if (keep[i]) continue;
-    const std::size_t at = s.start + i;  // in the image's row
-    if (bits >= 8) {
-      const std::size_t bytes = bits / 8;
-      std::memcpy(to + at * bytes, from + i * bytes, bytes);
-    } else {
-      // The view starts on a byte, so pixel i of it has the same place in
-      // its byte as pixel `at` of the row.
-      const std::size_t bit = at * bits;
-      const unsigned shift = static_cast<unsigned>(8 - bits - bit % 8);
-      const unsigned mask = ((1u << bits) - 1) << shift;
-      const auto source = static_cast<unsigned>(from[i * bits / 8]);
-      auto& target = to[bit / 8];
-      target = static_cast<std::byte>((static_cast<unsigned>(target) & ~mask) | (source & mask));
-    }
+  if (bits >= 8) {
+    const std::size_t bytes = bits / 8;
+    for (std::size_t i = s.first; i < s.pixels; ++i)
+      if (!keep[i]) std::memcpy(to + (s.start + i) * bytes, from + i * bytes, bytes);
+    return;
   }
+  const detail::RowCodec& codec = detail::row_codec(f);
+  std::byte* segment = to + s.start * bits / 8;
+  if (f.is_indexed()) {
+    std::vector<std::uint8_t> old_indices(s.pixels), new_indices(s.pixels);
+    codec.unpack_indices(f, segment, s.pixels, old_indices.data());
+    codec.unpack_indices(f, from, s.pixels, new_indices.data());
+    for (std::size_t i = s.first; i < s.pixels; ++i)
+      if (!keep[i]) old_indices[i] = new_indices[i];
+    codec.pack_indices(f, old_indices.data(), s.pixels, segment);
+    return;
+  }
+  std::vector<std::uint32_t> old_codes(4 * s.pixels), new_codes(4 * s.pixels);
+  codec.unpack_integer(f, nullptr, segment, s.pixels, old_codes.data());
+  codec.unpack_integer(f, nullptr, from, s.pixels, new_codes.data());
+  for (std::size_t i = s.first; i < s.pixels; ++i)
+    if (!keep[i]) std::copy_n(&new_codes[4 * i], 4, &old_codes[4 * i]);
+  codec.pack_integer(f, detail::integer_bits(f), old_codes.data(), s.pixels, segment);
 }
 
 // Composites the rows [first_row, first_row + rows.height()) of a

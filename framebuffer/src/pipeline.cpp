@@ -66,12 +66,6 @@ std::string dims(std::size_t w, std::size_t h) {
   return std::to_string(w) + "x" + std::to_string(h);
 }
 
-Error bad_index(std::uint32_t index, std::size_t x, std::size_t y, std::size_t size) {
-  return Error{"pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") has index " +
-               std::to_string(index) + ", beyond the palette's " + std::to_string(size) +
-               " entries"};
-}
-
 // Working storage of one strip's rows, grown on first use.
 struct Scratch {
   std::vector<float> rgba, rgb_in, rgb_out;
@@ -474,7 +468,8 @@ Result<RunReport> Pipeline::run(const ConstImageView& src, const ImageView& dst,
     const std::size_t x = first_bad.x(), y = first_bad.y();
     std::vector<std::uint8_t> indices(x + 1);
     plan.unpack->unpack_indices(src.format(), src.row(y), x + 1, indices.data());
-    return bad_index(indices[x], x, options.first_row + y, plan.src.palette->size());
+    return detail::index_beyond_palette(indices[x], x, options.first_row + y,
+                                        plan.src.palette->size());
   }
   progress.finished();
   return RunReport{plan.path};

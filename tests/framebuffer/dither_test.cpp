@@ -670,6 +670,66 @@ TEST(Dither, StridedReorderedAndWidenedInputsGiveTheSameResult) {
         }
 }
 
+// Sources of codes of up to 8 bits are read through the format's codec and
+// tables of their codes; every other source through convert() to float.
+// Both must give the same working values, so every built-in format dithers
+// exactly as its own pixels converted to float do — with alpha, grey,
+// indexed (4 and 8 bits), packed and sub-byte sources, to levels, a packed
+// format with alpha, grey, and a palette, by error diffusion and ordered.
+TEST(Dither, EverySourceFormatDithersAsItsFloatForm) {
+  const Image photo = test::photo_like_image(45, 13, 3);
+  const Palette ega = *builtin_palette("ega");
+  const std::vector<DitherTarget> targets = {DitherTarget::per_channel(3), DitherTarget::grey(4),
+                                             DitherTarget::pixel_format(formats::RGBA4444),
+                                             DitherTarget::to_palette(*builtin_palette("cga"))};
+  for (const PixelFormat& f : pixel_formats()) {
+    SCOPED_TRACE(std::string(f.name));
+    Image source = *Image::make(45, 13, f);
+    if (f.is_indexed()) {
+      const std::size_t entries =
+          std::min<std::size_t>(ega.size(), std::size_t{1} << f.bits_per_pixel);
+      source.set_palette(*Palette::make(std::vector<Rgba8>(
+          ega.entries().begin(), ega.entries().begin() + static_cast<std::ptrdiff_t>(entries))));
+      for (std::size_t y = 0; y < 13; ++y)
+        for (std::size_t x = 0; x < 45; ++x) {
+          const std::uint8_t index = static_cast<std::uint8_t>((x * 5 + y * 3) % entries);
+          const std::size_t bit = x * f.bits_per_pixel;
+          std::byte& b = source.view().row(y)[bit / 8];
+          b |= static_cast<std::byte>(index << (8 - f.bits_per_pixel - bit % 8));
+        }
+    } else {
+      source = converted(photo, f);
+      // Some translucency where the format keeps alpha.
+      if (f.has_alpha() && f.alpha != AlphaKind::Premultiplied) {
+        Image floats = converted(source, formats::RGBA32F);
+        for (std::size_t y = 0; y < 13; ++y)
+          for (std::size_t x = 0; x < 45; ++x)
+            reinterpret_cast<float*>(floats.view().row(y))[4 * x + 3] =
+                static_cast<float>((x + y) % 7) / 6.0f;
+        source = converted(floats, f);
+      }
+    }
+    // The float form keeps what decides the output's format: grey or colour,
+    // alpha or none. No built-in float format is grey with alpha: there the
+    // general path is GREYA1616's (16-bit codes are read through convert()
+    // too, and c·257/65535 is c/255).
+    const bool alpha = f.has_alpha() || (source.palette() && source.palette()->has_alpha());
+    const PixelFormat& general = f.is_grey() ? (alpha ? formats::GREYA1616 : formats::GREY32F)
+                                             : (alpha ? formats::RGBA32F : formats::RGB32F);
+    const Image floats = converted(source, general);
+    for (const DitherTarget& t : targets)
+      for (DitherMethod m : {DitherMethod::FloydSteinberg, DitherMethod::Bayer4})
+        for (Domain d : {Domain::Linear, Domain::Encoded}) {
+          const DitherOptions o = with(m, d);
+          Result<Image> a = dither(source.view(), t, o);
+          Result<Image> b = dither(floats.view(), t, o);
+          ASSERT_TRUE(a) << a.error().message;
+          ASSERT_TRUE(b) << b.error().message;
+          EXPECT_TRUE(same_pixels(*a, *b)) << name_of(m) << " kind " << static_cast<int>(t.kind);
+        }
+  }
+}
+
 TEST(Dither, AnIndexedSourceDithersAsItsColours) {
   const Palette vga = *builtin_palette("vga256");
   Image indexed = *Image::make(70, 50, formats::INDEXED8);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "colourconv/fb/sample_rules.hpp"
+#include "detail/pixel_codec.hpp"
 
 namespace colourconv::fb::detail {
 
@@ -14,35 +15,14 @@ float clamp01(float v) noexcept {
   return v > 0 ? (v < 1 ? v : 1.0f) : 0.0f;
 }  // NaN → 0
 
-bool is_fast_source(const PixelFormat& f) noexcept {
-  if (f.packing != Packing::Bytes || f.sample != SampleType::Unsigned) return false;
-  if (f.alpha == AlphaKind::Premultiplied || f.is_indexed()) return false;
-  for (std::size_t i = 0; i < f.channel_count; ++i)
-    if (f.fields[i].bits != 8) return false;
-  return true;
-}
-
-// Field i's role in the output: a colour channel (0–2), alpha, or padding.
-constexpr int kAlphaSlot = 3, kPadSlot = 4;
-
-int output_slot(Channel c) noexcept {
-  switch (c) {
-    case Channel::R:
-    case Channel::Grey:
-      return 0;
-    case Channel::G:
-      return 1;
-    case Channel::B:
-      return 2;
-    case Channel::A:
-      return kAlphaSlot;
-    default:
-      return kPadSlot;
-  }
-}
-
-void store_le(std::byte* p, std::uint32_t v, std::size_t bytes) noexcept {
-  for (std::size_t i = 0; i < bytes; ++i) p[i] = static_cast<std::byte>(v >> (8 * i));
+// Sources read through the codec's integer row and tables of their codes:
+// unsigned codes of at most 8 bits a colour sample (an indexed row's colours
+// are its palette's 8-bit entries), not pre-multiplied (the general path
+// divides by alpha in float).
+bool reads_by_table(const PixelFormat& f) noexcept {
+  if (f.is_float() || f.alpha == AlphaKind::Premultiplied) return false;
+  const std::array<int, 4> bits = integer_bits(f);
+  return bits[0] <= 8 && bits[1] <= 8 && bits[2] <= 8;
 }
 
 }  // namespace
@@ -95,18 +75,19 @@ Result<RowSource> RowSource::make(ConstImageView image, int channels, Domain dom
       luma_domain == Domain::Linear)
     s.encode_ = EncodeTable(s.tf_);
 
-  if (is_fast_source(f)) {
-    s.fast_ = true;
-    s.bytes_per_pixel_ = f.bytes_per_pixel();
-    const Channel colour[3] = {s.grey_source_ ? Channel::Grey : Channel::R,
-                               s.grey_source_ ? Channel::Grey : Channel::G,
-                               s.grey_source_ ? Channel::Grey : Channel::B};
-    for (std::size_t i = 0; i < 3; ++i) s.offset_[i] = f.field(colour[i])->shift / 8u;
-    if (const ChannelField* a = f.field(Channel::A)) s.alpha_offset_ = a->shift / 8u;
-    for (int c = 0; c < 256; ++c) {
-      const float v = static_cast<float>(c) / 255.0f;  // code_to_float(c, 8), as convert() reads it
-      s.domain8_[static_cast<std::size_t>(c)] = to_domain(v, s.tf_, domain);
-      s.linear8_[static_cast<std::size_t>(c)] = to_domain(v, s.tf_, Domain::Linear);
+  if (reads_by_table(f)) {
+    s.codec_ = &row_codec(f);
+    s.codes_.resize(4 * image.width());
+    const std::array<int, 4> bits = integer_bits(f);
+    s.alpha_bits_ = bits[3];
+    for (std::size_t c = 0; c < 3; ++c) {
+      SlotTables& t = s.tables_[c];
+      for (std::uint32_t code = 0; code <= max_code(bits[c]); ++code) {
+        const float v = code_to_float(code, bits[c]);  // as convert() reads it
+        t.encoded[code] = v;
+        t.domain[code] = to_domain(v, s.tf_, domain);
+        t.linear[code] = to_domain(v, s.tf_, Domain::Linear);
+      }
     }
   } else {
     Result<Image> row = Image::make(image.width(), 1, formats::RGBA32F);
@@ -150,35 +131,42 @@ Result<bool> RowSource::read_general(const std::byte* row) {
   return true;
 }
 
+Result<bool> RowSource::unpack_codes(std::size_t y, const std::byte* row) {
+  const PixelFormat& f = image_.format();
+  const std::size_t w = image_.width();
+  const std::size_t bad = codec_->unpack_integer(f, image_.palette(), row, w, codes_.data());
+  if (bad == kAllIndicesValid) return true;
+  std::vector<std::uint8_t> indices(bad + 1);
+  codec_->unpack_indices(f, row, bad + 1, indices.data());
+  return index_beyond_palette(indices[bad], bad, y, image_.palette()->size());
+}
+
 Result<bool> RowSource::read(std::size_t y, float* wanted, float* alpha) {
   const std::size_t w = image_.width();
   const Result<const std::byte*> row = row_at(y);
   if (!row) return row.error();
-  if (fast_) {
-    const std::byte* p = *row;
-    const std::size_t o0 = offset_[0], o1 = offset_[1], o2 = offset_[2], bpp = bytes_per_pixel_;
-    const auto code = [](const std::byte* q) { return static_cast<std::size_t>(*q); };
+  if (codec_) {
+    if (Result<bool> ok = unpack_codes(y, *row); !ok) return ok;
+    const std::uint32_t* p = codes_.data();
+    const SlotTables &r = tables_[0], &g = tables_[1], &b = tables_[2];
     if (channels_ == 3) {
-      for (std::size_t x = 0; x < w; ++x, p += bpp) {
-        wanted[3 * x] = domain8_[code(p + o0)];
-        wanted[3 * x + 1] = domain8_[code(p + o1)];
-        wanted[3 * x + 2] = domain8_[code(p + o2)];
+      for (std::size_t x = 0; x < w; ++x, p += 4) {
+        wanted[3 * x] = r.domain[p[0]];
+        wanted[3 * x + 1] = g.domain[p[1]];
+        wanted[3 * x + 2] = b.domain[p[2]];
       }
     } else if (grey_source_) {
-      for (std::size_t x = 0; x < w; ++x, p += bpp) wanted[x] = domain8_[code(p + o0)];
+      for (std::size_t x = 0; x < w; ++x, p += 4) wanted[x] = r.domain[p[0]];
     } else if (luma_domain_ == Domain::Linear) {
-      for (std::size_t x = 0; x < w; ++x, p += bpp)
-        wanted[x] = grey_from_linear(linear8_[code(p + o0)], linear8_[code(p + o1)],
-                                     linear8_[code(p + o2)]);
+      for (std::size_t x = 0; x < w; ++x, p += 4)
+        wanted[x] = grey_from_linear(r.linear[p[0]], g.linear[p[1]], b.linear[p[2]]);
     } else {
-      for (std::size_t x = 0; x < w; ++x, p += bpp)
-        wanted[x] = grey_of(static_cast<float>(code(p + o0)) / 255.0f,
-                            static_cast<float>(code(p + o1)) / 255.0f,
-                            static_cast<float>(code(p + o2)) / 255.0f);
+      for (std::size_t x = 0; x < w; ++x, p += 4)
+        wanted[x] = grey_of(r.encoded[p[0]], g.encoded[p[1]], b.encoded[p[2]]);
     }
     if (has_alpha_ && alpha) {
-      const std::byte* q = *row + *alpha_offset_;
-      for (std::size_t x = 0; x < w; ++x, q += bpp) alpha[x] = static_cast<float>(code(q)) / 255.0f;
+      p = codes_.data() + 3;
+      for (std::size_t x = 0; x < w; ++x, p += 4) alpha[x] = code_to_float(*p, alpha_bits_);
     }
     return true;
   }
@@ -201,11 +189,11 @@ Result<bool> RowSource::read_encoded_rgb(std::size_t y, float* rgb) {
   const std::size_t w = image_.width();
   const Result<const std::byte*> row = row_at(y);
   if (!row) return row.error();
-  if (fast_) {
-    const std::byte* p = *row;
-    for (std::size_t x = 0; x < w; ++x, p += bytes_per_pixel_)
-      for (std::size_t c = 0; c < 3; ++c)
-        rgb[3 * x + c] = static_cast<float>(static_cast<unsigned>(p[offset_[c]])) / 255.0f;
+  if (codec_) {
+    if (Result<bool> ok = unpack_codes(y, *row); !ok) return ok;
+    const std::uint32_t* p = codes_.data();
+    for (std::size_t x = 0; x < w; ++x, p += 4)
+      for (std::size_t c = 0; c < 3; ++c) rgb[3 * x + c] = tables_[c].encoded[p[c]];
     return true;
   }
   Result<bool> ok = read_general(*row);
@@ -218,96 +206,36 @@ Result<bool> RowSource::read_encoded_rgb(std::size_t y, float* rgb) {
 
 RowSink::RowSink(ImageView out, std::array<const LevelSet*, 3> levels, int channels,
                  bool source_alpha)
-    : out_(out), channels_(channels), source_alpha_(source_alpha) {
+    : out_(out), codec_(&row_codec(out.format())), source_alpha_(source_alpha) {
   const PixelFormat& f = out.format();
   if (f.is_indexed()) return;
-  all_bytes8_ = f.packing == Packing::Bytes;
-  for (std::size_t i = 0; i < f.channel_count; ++i) {
-    const ChannelField& c = f.fields[i];
-    Field field;
-    field.slot = output_slot(c.channel);
-    if (field.slot < kAlphaSlot && channels == 1) field.slot = 0;
-    field.byte_offset = c.shift / 8u;
-    field.bytes = c.bits / 8u;
-    field.shift = f.packing == Packing::Word ? c.shift : 0;
-    field.bits = c.bits;
-    all_bytes8_ = all_bytes8_ && c.bits == 8;
-    if (field.slot < kAlphaSlot) {
-      const LevelSet& set = *levels[static_cast<std::size_t>(field.slot)];
-      for (int k = 0; k < set.size(); ++k) field.value.push_back(set.code(k) << field.shift);
-    }
-    fields_.push_back(std::move(field));
-  }
+  bits_ = integer_bits(f);
+  channels_ = channels;
+  for (std::size_t c = 0; c < 3; ++c) levels_[c] = levels[channels == 1 ? 0 : c];
+  codes_.resize(4 * out.width());
 }
 
 void RowSink::write_levels(std::size_t y, const std::uint16_t* k, const float* alpha) {
   std::byte* row = out_.row(consumer_ ? 0 : y);
-  put_levels(row, k, alpha);
+  const std::size_t w = out_.width(), C = static_cast<std::size_t>(channels_);
+  std::uint32_t* p = codes_.data();
+  for (std::size_t x = 0; x < w; ++x, p += 4, k += C)
+    for (std::size_t c = 0; c < 3; ++c) p[c] = levels_[c]->code(k[C == 1 ? 0 : c]);
+  // Alpha as read, at the output's bits; opaque without.
+  const int abits = bits_[3];
+  p = codes_.data() + 3;
+  if (source_alpha_ && alpha)
+    for (std::size_t x = 0; x < w; ++x, p += 4) *p = float_to_code(alpha[x], abits);
+  else
+    for (std::size_t x = 0; x < w; ++x, p += 4) *p = max_code(abits);
+  codec_->pack_integer(out_.format(), bits_, codes_.data(), w, row);
   if (consumer_) consumer_(y, row);
 }
 
-void RowSink::put_levels(std::byte* row, const std::uint16_t* k,
-                         const float* alpha) const noexcept {
-  const PixelFormat& f = out_.format();
-  const std::size_t w = out_.width(), C = static_cast<std::size_t>(channels_);
-  const bool have_alpha = source_alpha_ && alpha;
-  // The code of field `field` for pixel x.
-  const auto value = [&](const Field& field, std::size_t x) -> std::uint32_t {
-    if (field.slot < kAlphaSlot)
-      return field.value[k[x * C + static_cast<std::size_t>(field.slot)]];
-    const std::uint32_t code = field.slot == kAlphaSlot && have_alpha
-                                   ? float_to_code(alpha[x], field.bits)
-                                   : max_code(field.bits);
-    return code << field.shift;
-  };
-  if (f.packing == Packing::SubByte) {
-    // One grey field, leftmost pixel in the high bits, a byte at a time; the
-    // bits after the last pixel keep what they hold (never written).
-    const std::vector<std::uint32_t>& codes = fields_[0].value;
-    const unsigned bits = f.bits_per_pixel, per_byte = 8 / bits;
-    for (std::size_t x0 = 0; x0 < w; x0 += per_byte) {
-      unsigned byte = 0, mask = 0;
-      for (unsigned i = 0; i < per_byte && x0 + i < w; ++i) {
-        const unsigned shift = 8 - bits * (i + 1);
-        byte |= codes[k[x0 + i]] << shift;
-        mask |= max_code(static_cast<int>(bits)) << shift;
-      }
-      std::byte& b = row[x0 / per_byte];
-      b = static_cast<std::byte>((static_cast<unsigned>(b) & ~mask) | byte);
-    }
-    return;
-  }
-  const std::size_t bpp = f.bytes_per_pixel();
-  if (all_bytes8_) {
-    for (const Field& field : fields_) {
-      std::byte* p = row + field.byte_offset;
-      if (field.slot < kAlphaSlot) {
-        const std::uint32_t* table = field.value.data();
-        const std::uint16_t* kk = k + field.slot;
-        for (std::size_t x = 0; x < w; ++x, p += bpp, kk += C)
-          *p = static_cast<std::byte>(table[*kk]);
-      } else {
-        for (std::size_t x = 0; x < w; ++x, p += bpp) *p = static_cast<std::byte>(value(field, x));
-      }
-    }
-    return;
-  }
-  if (f.packing == Packing::Word) {
-    for (std::size_t x = 0; x < w; ++x) {
-      std::uint32_t word = 0;
-      for (const Field& field : fields_) word |= value(field, x);
-      store_le(row + x * bpp, word, bpp);
-    }
-    return;
-  }
-  for (std::size_t x = 0; x < w; ++x)
-    for (const Field& field : fields_)
-      store_le(row + x * bpp + field.byte_offset, value(field, x), field.bytes);
-}
-
 void RowSink::write_indices(std::size_t y, const std::uint8_t* index) {
-  std::memcpy(out_.row(consumer_ ? 0 : y), index, out_.width());
-  if (consumer_) consumer_(y, out_.row(0));
+  std::byte* row = out_.row(consumer_ ? 0 : y);
+  codec_->pack_indices(out_.format(), index, out_.width(), row);
+  if (consumer_) consumer_(y, row);
 }
 
 }  // namespace colourconv::fb::detail

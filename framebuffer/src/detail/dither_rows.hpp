@@ -2,6 +2,8 @@
 // of the source as the values the engine wants (one or three channels, in
 // the working domain, clamped), and a RowSink writes the engine's choices —
 // level indices per channel, or palette indices — into the output image.
+// Both read and write pixels only through the pixel plan: the format's row
+// codec (pixel_codec.hpp), or convert().
 #pragma once
 
 #include <array>
@@ -16,6 +18,7 @@
 #include "colourconv/fb/dither.hpp"
 #include "colourconv/fb/image.hpp"
 #include "detail/dither_levels.hpp"
+#include "detail/pixel_codec.hpp"
 
 namespace colourconv::fb::detail {
 
@@ -94,14 +97,20 @@ class RowSource {
   std::array<float, 3> weights_{};
   bool has_alpha_ = false;
 
-  // 8-bit sources without pre-multiplied alpha: byte offsets and tables.
-  bool fast_ = false;
+  // Sources of codes of at most 8 bits, not pre-multiplied: the row
+  // unpacked by the format's codec (pixel_codec.hpp), each colour slot's
+  // codes looked up in tables.
+  struct SlotTables {
+    std::array<float, 256> encoded{};  // code → encoded value in 0–1
+    std::array<float, 256> domain{};   // code → working value
+    std::array<float, 256> linear{};   // code → linear light (luma of colour)
+  };
+  Result<bool> unpack_codes(std::size_t y, const std::byte* row);
+  const RowCodec* codec_ = nullptr;
   bool grey_source_ = false;
-  std::size_t bytes_per_pixel_ = 0;
-  std::array<std::size_t, 3> offset_{};  // R, G, B (all the grey for a grey source)
-  std::optional<std::size_t> alpha_offset_;
-  std::array<float, 256> domain8_{};  // code → working value
-  std::array<float, 256> linear8_{};  // code → linear light (luma of colour)
+  std::array<SlotTables, 3> tables_{};
+  int alpha_bits_ = 1;
+  std::vector<std::uint32_t> codes_;  // the row, four slots a pixel
   EncodeTable encode_;                // luminance → encoded, for the encoded domain
 
   // Everything else: the row converted to float RGBA by convert().
@@ -126,24 +135,14 @@ class RowSink {
   void stream_rows(RowConsumer consumer) { consumer_ = std::move(consumer); }
 
  private:
-  // Field i of the output: which level set feeds it (0–2), or alpha, or
-  // padding; for a colour field the value written for each level, already
-  // shifted into place for a packed word.
-  struct Field {
-    int slot = 0;
-    std::size_t byte_offset = 0, bytes = 0;  // Bytes packing
-    int shift = 0, bits = 0;
-    std::vector<std::uint32_t> value;  // per level (colour fields)
-  };
-
-  void put_levels(std::byte* row, const std::uint16_t* k, const float* alpha) const noexcept;
-
   ImageView out_;
   RowConsumer consumer_;
-  int channels_;
+  const RowCodec* codec_;
+  int channels_ = 1;
   bool source_alpha_;
-  std::vector<Field> fields_;
-  bool all_bytes8_ = false;  // every field one byte: direct stores
+  std::array<const LevelSet*, 3> levels_{};  // the set of each colour slot
+  std::array<int, 4> bits_{};                // of the output's slots
+  std::vector<std::uint32_t> codes_;         // a row, four slots a pixel
 };
 
 }  // namespace colourconv::fb::detail

@@ -1,6 +1,7 @@
 #include "detail/pixel_codec.hpp"
 
 #include <cstring>
+#include <string>
 #include <utility>
 
 #include "colourconv/fb/half.hpp"
@@ -285,6 +286,13 @@ constexpr std::array<RowCodec, kBuiltinFormats.size()> kTable =
     make_table(std::make_index_sequence<kBuiltinFormats.size()>{});
 
 }  // namespace
+
+Error index_beyond_palette(std::uint32_t index, std::size_t x, std::size_t y,
+                           std::size_t palette_size) {
+  return Error{"pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") has index " +
+               std::to_string(index) + ", beyond the palette's " + std::to_string(palette_size) +
+               " entries"};
+}
 
 const RowCodec& row_codec(const PixelFormat& f) noexcept {
   for (std::size_t i = 0; i < kBuiltinFormats.size(); ++i)

@@ -25,6 +25,7 @@
 
 #include "colourconv/fb/palette.hpp"
 #include "colourconv/fb/pixel_format.hpp"
+#include "colourconv/result.hpp"
 
 namespace colourconv::fb::detail {
 
@@ -48,6 +49,11 @@ struct RowCodec {
   void (*pack_indices)(const PixelFormat& f, const std::uint8_t* in, std::size_t width,
                        std::byte* row) noexcept;
 };
+
+// The refusal of an index beyond the palette: the one wording of every
+// reader, writer and plan that meets one.
+Error index_beyond_palette(std::uint32_t index, std::size_t x, std::size_t y,
+                           std::size_t palette_size);
 
 // The codec of a format: its own entry for a built-in one, else the general.
 const RowCodec& row_codec(const PixelFormat& f) noexcept;

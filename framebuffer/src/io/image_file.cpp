@@ -12,6 +12,7 @@
 
 #include "colourconv/fb/io/icc_profile.hpp"
 #include "detail/format_table.hpp"
+#include "detail/pixel_codec.hpp"
 #include "io/atomic_file.hpp"
 #include "io/bmp_file.hpp"
 #include "io/oiio_file.hpp"
@@ -221,18 +222,15 @@ std::string icc_chunk_name(const std::string& space_name) {
 // Indices beyond the palette, named by pixel with rows counted from `first_row`.
 Result<bool> check_indices(const ConstImageView& v, std::size_t first_row) {
   const PixelFormat& f = v.format();
+  const detail::RowCodec& codec = detail::row_codec(f);
   const std::size_t size = v.palette()->size();
-  const unsigned bits = f.bits_per_pixel;
-  for (std::size_t y = 0; y < v.height(); ++y)
-    for (std::size_t x = 0; x < v.width(); ++x) {
-      const std::size_t bit = x * bits;
-      const unsigned index =
-          (static_cast<unsigned>(v.row(y)[bit / 8]) >> (8 - bits - bit % 8)) & ((1u << bits) - 1);
-      if (index >= size)
-        return Error{"pixel (" + std::to_string(x) + ", " + std::to_string(first_row + y) +
-                     ") has index " + std::to_string(index) + ", beyond the palette's " +
-                     std::to_string(size) + " entries"};
-    }
+  std::vector<std::uint8_t> indices(v.width());
+  for (std::size_t y = 0; y < v.height(); ++y) {
+    codec.unpack_indices(f, v.row(y), v.width(), indices.data());
+    for (std::size_t x = 0; x < v.width(); ++x)
+      if (indices[x] >= size)
+        return detail::index_beyond_palette(indices[x], x, first_row + y, size);
+  }
   return true;
 }
 
