@@ -338,12 +338,8 @@ PixelFormat output_format(const Options& o, const PixelFormat& pixels, bool pale
   if (palette && !format.is_indexed()) format = formats::INDEXED8;
   // A packed frame-buffer format read raw goes into a file as the nearest
   // format files hold, unless --format asked for it.
-  if (!is_raw_name(o.out) && format.packing == Packing::Word &&
-      (o.format.empty() || format_is_input)) {
-    const bool deep = format.fields[0].bits > 8;
-    format = format.has_alpha() ? (deep ? formats::RGBA16161616 : formats::RGBA8888)
-                                : (deep ? formats::RGB161616 : formats::RGB888);
-  }
+  if (!is_raw_name(o.out) && (o.format.empty() || format_is_input))
+    format = unpacked_format(format);
   return format;
 }
 
@@ -593,21 +589,10 @@ int run(const Options& o) {
       dithered.set_space(space);
       if (!palette && levels_go_indexed(o, target, dithered.format()))
         palette = level_palette(target.levels);
-      if (o.describe || o.output.json) {
-        // A grey result is judged against the grey of the original (its
-        // colour was given up by the target, not by the dithering).
-        Image grey;
-        ConstImageView reference = in_space;
-        if (dithered.format().is_grey() && !in_space.format().is_grey()) {
-          grey = take(Image::make(image.width(), image.height(), formats::GREY32F));
-          grey.set_space(space);
-          take(convert(in_space, grey.view(), convert_options));
-          reference = std::as_const(grey).view();
-        }
-        dither_figure =
-            take(dither_quality(reference, std::as_const(dithered).view(), o.quality_sigma),
-                 "--quality-sigma");
-      }
+      if (o.describe || o.output.json)
+        dither_figure = take(dither_quality(in_space, std::as_const(dithered).view(),
+                                            o.quality_sigma, convert_options),
+                             "--quality-sigma");
       image = std::move(dithered);
     } else {
       Progress progress("mapping to the palette");

@@ -93,13 +93,23 @@ std::string size_of(ConstImageView v) {
 }  // namespace
 
 Result<DitherQuality> dither_quality(ConstImageView original, ConstImageView result,
-                                     double sigma_pixels) {
+                                     double sigma_pixels, const ConvertOptions& grey) {
   if (original.width() != result.width() || original.height() != result.height())
     return Error{"dither quality: cannot compare a " + size_of(original) + " image with a " +
                  size_of(result) + " one (expected the same size)"};
   if (!std::isfinite(sigma_pixels) || !(sigma_pixels > 0) || sigma_pixels > kMaxSigma)
     return Error{"dither quality: sigma " + std::to_string(sigma_pixels) +
                  " is not a blur the eye model takes (expected 0 < sigma <= 1000 pixels)"};
+  Image original_grey;
+  if (result.format().is_grey() && !original.format().is_grey()) {
+    Result<Image> made = Image::make(original.width(), original.height(), formats::GREY32F);
+    if (!made) return made.error();
+    original_grey = std::move(*made);
+    original_grey.set_space(original.space());
+    if (Result<ConvertReport> r = convert(original, original_grey.view(), grey); !r)
+      return r.error();
+    original = std::as_const(original_grey).view();
+  }
   Result<std::vector<float>> a = linear_rgb(original);
   if (!a) return a.error();
   Result<std::vector<float>> b = linear_rgb(result);

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "colourconv/fb/convert.hpp"
 #include "colourconv/models/transfer.hpp"
@@ -65,6 +66,41 @@ TEST(DitherQuality, IdenticalImagesScoreZero) {
   ASSERT_TRUE(q);
   EXPECT_EQ(q->mean_delta_E00, 0);
   EXPECT_EQ(q->sigma_pixels, 1.0);  // the default
+}
+
+// A grey result of a colour original is measured against the original's
+// grey, taken with the luma the caller says: a saturated red's exact grey
+// scores 0, the grey of other weights does not, and the same grey stored
+// as colour is compared as colour (the red's chroma, ΔE00 above 10).
+TEST(DitherQuality, AGreyResultIsJudgedAgainstTheOriginalsGrey) {
+  Image red = *Image::make(8, 8, formats::RGB32F);
+  for (std::size_t y = 0; y < 8; ++y)
+    for (std::size_t x = 0; x < 8; ++x) {
+      const float rgb[3] = {0.9f, 0.1f, 0.15f};
+      std::memcpy(red.view().row(y) + 12 * x, rgb, sizeof rgb);
+    }
+  for (const LumaWeights luma : {LumaWeights::Space, LumaWeights::Rec601}) {
+    ConvertOptions grey;
+    grey.luma = luma;
+    Image result = *Image::make(8, 8, formats::GREY32F);
+    ASSERT_TRUE(convert(std::as_const(red).view(), result.view(), grey));
+    const Result<DitherQuality> same = dither_quality(red.view(), result.view(), 1.0, grey);
+    ASSERT_TRUE(same);
+    EXPECT_LT(same->mean_delta_E00, 1e-4);
+    ConvertOptions other;
+    other.luma = luma == LumaWeights::Space ? LumaWeights::Rec601 : LumaWeights::Space;
+    const Result<DitherQuality> differs = dither_quality(red.view(), result.view(), 1.0, other);
+    ASSERT_TRUE(differs);
+    EXPECT_GT(differs->mean_delta_E00, 1.0);
+  }
+  // The same grey as colour pixels is compared as colour: the red's chroma.
+  Image grey = *Image::make(8, 8, formats::GREY32F);
+  ASSERT_TRUE(convert(std::as_const(red).view(), grey.view()));
+  Image grey_as_rgb = *Image::make(8, 8, formats::RGB32F);
+  ASSERT_TRUE(convert(std::as_const(grey).view(), grey_as_rgb.view()));
+  const Result<DitherQuality> colour = dither_quality(red.view(), grey_as_rgb.view());
+  ASSERT_TRUE(colour);
+  EXPECT_GT(colour->mean_delta_E00, 10);
 }
 
 // A 50 % checkerboard of black and white is, blurred in linear light, the

@@ -171,7 +171,7 @@ Error packed_format_error(const PixelFormat& f) {
   return Error{std::string(f.name) +
                " is a raw frame-buffer format, which no image file type holds: write it with "
                "--raw (write_raw), or convert it to " +
-               (f.has_alpha() ? "RGBA8888" : "RGB888") + " first"};
+               std::string(unpacked_format(f).name) + " first"};
 }
 
 Error needs_palette(const PixelFormat& f) {
@@ -267,6 +267,15 @@ Result<FileType> file_type_by_extension(const std::filesystem::path& path) {
                             : "unknown image file type '" + path.extension().string() + "'") +
                "; expected .png, .tif, .tiff, .jpg, .jpeg, .exr, .bmp or .tga (raw frame "
                "buffers are written with --raw)"};
+}
+
+PixelFormat unpacked_format(const PixelFormat& f) noexcept {
+  if (f.packing != Packing::Word) return f;
+  bool deep = false;
+  for (std::size_t i = 0; i < f.channel_count; ++i)
+    deep = deep || (f.fields[i].channel != Channel::X && f.fields[i].bits > 8);
+  if (f.has_alpha()) return deep ? formats::RGBA16161616 : formats::RGBA8888;
+  return deep ? formats::RGB161616 : formats::RGB888;
 }
 
 Result<PixelFormat> file_pixel_format(FileType type, const PixelFormat& f, const Palette* palette) {

@@ -542,3 +542,48 @@ TEST(ImageFile, FileTypesByExtension) {
 
 }  // namespace
 }  // namespace colourconv::fb
+
+namespace colourconv::fb {
+namespace {
+
+// A packed frame-buffer format goes into files as unpacked_format() says,
+// and without loss: every pixel of every 16-bit packed format (all 65536
+// words), and a spread of 32-bit words, comes back through the unpacked
+// format to the same bytes. Other formats are their own unpacked format.
+TEST(UnpackedFormat, PackedFormatsWidenWithoutLossAndTheRestStay) {
+  for (const PixelFormat& f : pixel_formats()) {
+    SCOPED_TRACE(std::string(f.name));
+    const PixelFormat wide = unpacked_format(f);
+    if (f.packing != Packing::Word) {
+      EXPECT_EQ(wide, f);
+      continue;
+    }
+    EXPECT_EQ(wide.packing, Packing::Bytes);
+    EXPECT_EQ(wide.has_alpha(), f.has_alpha());
+    EXPECT_TRUE(file_pixel_format(FileType::PNG, wide));
+    const std::size_t n = f.bits_per_pixel == 16 ? 65536 : 70001;
+    Image packed = *Image::make(n, 1, f);
+    std::byte* row = packed.view().row(0);
+    for (std::size_t x = 0; x < n; ++x) {
+      // 16 bits: every word; 32 bits: an odd stride through them all.
+      const std::uint32_t word = f.bits_per_pixel == 16
+                                     ? static_cast<std::uint32_t>(x)
+                                     : static_cast<std::uint32_t>(x * 2654435761u);
+      for (std::size_t b = 0; b < f.bits_per_pixel / 8; ++b)
+        row[x * f.bits_per_pixel / 8 + b] = static_cast<std::byte>(word >> (8 * b));
+    }
+    // Padding bits are not kept: the round trip writes them as ones.
+    Image widened = *Image::make(n, 1, wide);
+    ASSERT_TRUE(convert(std::as_const(packed).view(), widened.view()));
+    Image back = *Image::make(n, 1, f);
+    ASSERT_TRUE(convert(std::as_const(widened).view(), back.view()));
+    Image expected = *Image::make(n, 1, f);
+    Image floats = *Image::make(n, 1, formats::RGBA32F);
+    ASSERT_TRUE(convert(std::as_const(packed).view(), floats.view()));
+    ASSERT_TRUE(convert(std::as_const(floats).view(), expected.view()));
+    EXPECT_TRUE(std::equal(back.bytes().begin(), back.bytes().end(), expected.bytes().begin()));
+  }
+}
+
+}  // namespace
+}  // namespace colourconv::fb

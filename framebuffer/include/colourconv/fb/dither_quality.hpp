@@ -21,6 +21,11 @@
 // is blurred as if it went on for ever). Alpha takes no part (convert()
 // keeps the straight colour).
 //
+// A grey result of a colour original is judged against the original's grey
+// (convert() to GREY32F with `grey`'s luma weights and domain, as the
+// dithering took it to grey): its colour was given up by the target, not by
+// the dithering, and the figure is of the dithering.
+//
 // Errors: images of different sizes; sigma not a finite number in (0, 1000]
 // pixels; what convert() reports for an image it cannot read.
 //
@@ -29,6 +34,7 @@
 // mean is 100 at any sigma.
 #pragma once
 
+#include "colourconv/fb/convert.hpp"
 #include "colourconv/fb/image.hpp"
 #include "colourconv/result.hpp"
 
@@ -40,6 +46,6 @@ struct DitherQuality {
 };
 
 Result<DitherQuality> dither_quality(ConstImageView original, ConstImageView result,
-                                     double sigma_pixels = 1.0);
+                                     double sigma_pixels = 1.0, const ConvertOptions& grey = {});
 
 }  // namespace colourconv::fb

@@ -127,6 +127,12 @@ struct WriteReport {
 Result<PixelFormat> file_pixel_format(FileType type, const PixelFormat& format,
                                       const Palette* palette = nullptr);
 
+// The format an image file can hold the pixels of a packed frame-buffer
+// format (RGB565, RGBA1010102 and the like, which no file type holds) in
+// without loss: RGB888 or RGBA8888, RGB161616 or RGBA16161616 where a field
+// has more than 8 bits. Any other format is returned as it is.
+PixelFormat unpacked_format(const PixelFormat& format) noexcept;
+
 Result<WriteReport> write_image(const std::filesystem::path& path, ConstImageView image,
                                 const WriteOptions& options = {});
 
