@@ -31,6 +31,7 @@
 #include "colourconv/fb/palette_files.hpp"
 #include "colourconv/fb/quantise.hpp"
 #include "colourconv/models/rgb_space.hpp"
+#include "colourconv/name_table.hpp"
 #include "command.hpp"
 
 namespace colourconv::cli {
@@ -236,11 +237,8 @@ void refuse_options_that_do_not_apply(const Options& o, DitherMethod method, boo
         {given(o.blue_noise_size_option) || given(o.seed_option), DitherSetting::BlueNoise,
          "--blue-noise-size and --seed go"}}) {
     if (!given_here || dither_method_reads(method, setting)) continue;
-    const std::vector<std::string_view> methods = dither_methods_reading(setting);
-    std::string list;
-    for (std::size_t i = 0; i < methods.size(); ++i)
-      list += (i == 0 ? "" : i + 1 == methods.size() ? " or " : ", ") + std::string(methods[i]);
-    throw InputError(std::string(flags) + " with --dither " + list);
+    throw InputError(std::string(flags) + " with --dither " +
+                     alternatives(dither_methods_reading(setting)));
   }
   refuse(!(o.quality_sigma > 0 && o.quality_sigma <= 1000),  // NaN fails too
          "--quality-sigma: the blur in pixels, above 0 and at most 1000");

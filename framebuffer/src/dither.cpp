@@ -8,6 +8,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <tuple>
 
 #include "colourconv/fb/sample_rules.hpp"
 #include "colourconv/name_table.hpp"
@@ -27,19 +28,23 @@ constexpr std::uint8_t bit(DitherSetting s) {
   return static_cast<std::uint8_t>(1u << static_cast<unsigned>(s));
 }
 // What each family and method reads beyond the method itself.
-constexpr std::uint8_t kNone = 0, kHalftone = bit(DitherSetting::HalftoneSize),
-                       kScreen = bit(DitherSetting::Screen),
-                       kBlueNoise = bit(DitherSetting::BlueNoise),
+// Every ordered method reads the palette spread; those of a mask (not the
+// constant threshold, not the screen) take the caller's mask instead.
+constexpr std::uint8_t kSpread = bit(DitherSetting::PaletteSpread),
+                       kMask = bit(DitherSetting::Mask) | kSpread, kNone = kSpread,
+                       kHalftone = bit(DitherSetting::HalftoneSize) | kMask,
+                       kScreen = bit(DitherSetting::Screen) | kSpread,
+                       kBlueNoise = bit(DitherSetting::BlueNoise) | kMask,
                        kDiffusionSettings =
                            bit(DitherSetting::Serpentine) | bit(DitherSetting::Amount);
 
 // clang-format off
 constexpr DitherMethodInfo kMethods[] = {
     {DitherMethod::Threshold, "threshold", kOrdered, "a fixed threshold of one half: each value to its nearest level", kNone},
-    {DitherMethod::Bayer2, "bayer2", kOrdered, "ordered dither, 2x2 Bayer matrix (5 levels between two outputs)", kNone},
-    {DitherMethod::Bayer4, "bayer4", kOrdered, "ordered dither, 4x4 Bayer matrix (17 levels)", kNone},
-    {DitherMethod::Bayer8, "bayer8", kOrdered, "ordered dither, 8x8 Bayer matrix (65 levels)", kNone},
-    {DitherMethod::Bayer16, "bayer16", kOrdered, "ordered dither, 16x16 Bayer matrix (257 levels)", kNone},
+    {DitherMethod::Bayer2, "bayer2", kOrdered, "ordered dither, 2x2 Bayer matrix (5 levels between two outputs)", kMask},
+    {DitherMethod::Bayer4, "bayer4", kOrdered, "ordered dither, 4x4 Bayer matrix (17 levels)", kMask},
+    {DitherMethod::Bayer8, "bayer8", kOrdered, "ordered dither, 8x8 Bayer matrix (65 levels)", kMask},
+    {DitherMethod::Bayer16, "bayer16", kOrdered, "ordered dither, 16x16 Bayer matrix (257 levels)", kMask},
     {DitherMethod::BlueNoise, "blue-noise", kOrdered, "ordered dither with a void-and-cluster blue-noise mask (64x64, seeded)", kBlueNoise},
     {DitherMethod::Halftone, "halftone", kOrdered, "the course text's n x n halftone patterns, n^2 + 1 levels (--halftone N)", kHalftone},
     {DitherMethod::Screen, "screen", kOrdered, "a clustered-dot screen at an angle and frequency (--screen ANGLE,LPI --dpi D)", kScreen},
@@ -433,11 +438,38 @@ struct PreparedDither {
 };
 
 // `image` gives the format, space and palette (its rows are not read).
+// Options the method does not read, set away from their defaults, are
+// refused rather than ignored: a caller who sets them has a mistake to hear
+// of. (An option set to its default changes nothing, read or not.)
+Result<bool> check_settings_read(const DitherOptions& o) {
+  const DitherOptions d;
+  const bool screen = o.screen.angle_degrees != d.screen.angle_degrees ||
+                      o.screen.lines_per_inch != d.screen.lines_per_inch ||
+                      o.screen.dots_per_inch != d.screen.dots_per_inch;
+  const std::tuple<bool, DitherSetting, std::string_view> settings[] = {
+      {o.serpentine != d.serpentine, DitherSetting::Serpentine, "serpentine"},
+      {o.amount != d.amount, DitherSetting::Amount, "amount"},
+      {o.halftone_size != d.halftone_size, DitherSetting::HalftoneSize, "halftone_size"},
+      {screen, DitherSetting::Screen, "screen"},
+      {o.blue_noise_size != d.blue_noise_size || o.blue_noise_seed != d.blue_noise_seed,
+       DitherSetting::BlueNoise, "blue_noise_size and blue_noise_seed"},
+      {o.mask != nullptr, DitherSetting::Mask, "mask"},
+      {o.palette_spread.has_value(), DitherSetting::PaletteSpread, "palette_spread"}};
+  for (const auto& [set, setting, name] : settings) {
+    if (!set || dither_method_reads(o.method, setting)) continue;
+    return Error{"the dither option " + std::string(name) + " is read by " +
+                 alternatives(dither_methods_reading(setting)) + ", not by " +
+                 std::string(dither_method_info(o.method).name)};
+  }
+  return true;
+}
+
 Result<PreparedDither> prepare_dither(const ConstImageView& image, const DitherTarget& target,
                                       const DitherOptions& options) {
   if (static_cast<std::size_t>(options.method) >= std::size(kMethods))
     return Error{"unknown dither method (" + std::to_string(static_cast<int>(options.method)) +
                  ")"};
+  if (Result<bool> read = check_settings_read(options); !read) return read.error();
   if (!(options.amount >= 0 && options.amount <= 1))
     return Error{"the diffusion amount must be from 0 to 1 (0-100 %), not " +
                  number(options.amount)};

@@ -507,6 +507,8 @@ TEST(Dither, ToRGB565EqualsPackingADitherToItsLevelSet) {
     for (Domain d : {Domain::Linear, Domain::Encoded})
       for (bool serpentine : {false, true}) {
         SCOPED_TRACE(name_of(m));
+        const bool diffusion = diffusion_kernel_of(m).has_value();
+        if (serpentine && !diffusion) continue;  // ordered methods have no scan order
         DitherOptions o = with(m, d);
         o.serpentine = serpentine;
         const Image direct = *dither(photo.view(), DitherTarget::pixel_format(formats::RGB565), o);
@@ -651,7 +653,7 @@ TEST(Dither, StridedReorderedAndWidenedInputsGiveTheSameResult) {
         for (Domain luma : {Domain::Linear, Domain::Encoded}) {
           SCOPED_TRACE(name_of(m) + " target kind " + std::to_string(static_cast<int>(t.kind)));
           DitherOptions o = with(m, d);
-          o.serpentine = true;
+          o.serpentine = diffusion_kernel_of(m).has_value();  // ordered: no scan order
           o.luma_domain = luma;
           const Image reference = *dither(photo.view(), t, o);
           for (const Image* other :
@@ -997,9 +999,65 @@ TEST(DitherNames, TheMethodTableSaysWhichOptionsEachMethodReads) {
               m.method == DitherMethod::BlueNoise)
         << m.name;
   }
+  for (const DitherMethodInfo& m : dither_methods()) {
+    const bool ordered = m.family == DitherFamily::Ordered;
+    const bool own_thresholds =
+        m.method == DitherMethod::Threshold || m.method == DitherMethod::Screen;
+    EXPECT_EQ(dither_method_reads(m.method, DitherSetting::Mask), ordered && !own_thresholds)
+        << m.name;
+    EXPECT_EQ(dither_method_reads(m.method, DitherSetting::PaletteSpread), ordered) << m.name;
+  }
   EXPECT_EQ(dither_methods_reading(DitherSetting::HalftoneSize),
             (std::vector<std::string_view>{"halftone"}));
   EXPECT_EQ(dither_methods_reading(DitherSetting::Serpentine).size(), 8u);
+}
+
+// dither() refuses an option set away from its default for a method that
+// does not read it, naming the methods that do; the defaults pass with
+// every method, and each option passes with a method that reads it.
+TEST(DitherNames, OptionsAMethodDoesNotReadAreRefused) {
+  const Image photo = test::photo_like_image(16, 8, 5);
+  const DitherTarget target = DitherTarget::per_channel(2);
+  for (const DitherMethodInfo& m : dither_methods())
+    EXPECT_TRUE(dither(photo.view(), target, with(m.method))) << m.name;
+  const auto refusal = [&](DitherOptions o) {
+    Result<Image> r = dither(photo.view(), target, o);
+    return r ? std::string() : r.error().message;
+  };
+  DitherOptions serpentine = with(DitherMethod::Bayer4);
+  serpentine.serpentine = true;
+  EXPECT_EQ(refusal(serpentine),
+            "the dither option serpentine is read by floyd-steinberg, jarvis-judice-ninke, stucki, "
+            "atkinson, burkes, sierra, sierra-two-row or sierra-lite, not by bayer4");
+  DitherOptions amount = with(DitherMethod::Halftone);
+  amount.amount = 0.5;
+  EXPECT_NE(refusal(amount).find("amount is read by floyd-steinberg"), std::string::npos);
+  DitherOptions size = with(DitherMethod::Bayer8);
+  size.halftone_size = 6;
+  EXPECT_EQ(refusal(size), "the dither option halftone_size is read by halftone, not by bayer8");
+  DitherOptions screen = with(DitherMethod::FloydSteinberg);
+  screen.screen.lines_per_inch = 85;
+  EXPECT_EQ(refusal(screen), "the dither option screen is read by screen, not by floyd-steinberg");
+  DitherOptions seed = with(DitherMethod::Bayer2);
+  seed.blue_noise_seed = 7;
+  EXPECT_NE(refusal(seed).find("blue_noise_size and blue_noise_seed is read by blue-noise"),
+            std::string::npos);
+  DitherOptions mask = with(DitherMethod::Atkinson);
+  mask.mask = std::make_shared<const ThresholdMask>(*bayer_matrix(4));
+  EXPECT_EQ(refusal(mask),
+            "the dither option mask is read by bayer2, bayer4, bayer8, bayer16, blue-noise or "
+            "halftone, not by atkinson");
+  DitherOptions spread = with(DitherMethod::Stucki);
+  spread.palette_spread = 0.1;
+  EXPECT_NE(refusal(spread).find("palette_spread is read by threshold, bayer2"), std::string::npos);
+  // Read where they are read.
+  serpentine.method = DitherMethod::Stucki;
+  amount.method = DitherMethod::Burkes;
+  size.method = DitherMethod::Halftone;
+  mask.method = DitherMethod::Bayer16;
+  spread.method = DitherMethod::Screen;
+  for (const DitherOptions& o : {serpentine, amount, size, mask, spread})
+    EXPECT_EQ(refusal(o), "") << name_of(o.method);
 }
 
 }  // namespace

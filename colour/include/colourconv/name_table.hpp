@@ -50,6 +50,17 @@ constexpr bool same_name(std::string_view a, std::string_view b) noexcept {
   }
 }
 
+// "a", "a or b", "a, b or c": names as a sentence lists alternatives.
+template <class S>
+std::string alternatives(const std::vector<S>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += i + 1 == names.size() ? " or " : ", ";
+    out += names[i];
+  }
+  return out;
+}
+
 template <class E, std::size_t N>
 class NameTable {
  public:
@@ -83,11 +94,9 @@ class NameTable {
   // "a, b or c", or "one of a, b, c, …" for more than five names.
   std::string expected() const {
     const std::vector<std::string> n = names();
-    std::string out = n.size() > 5 ? "one of " : "";
-    for (std::size_t i = 0; i < n.size(); ++i) {
-      if (i > 0) out += n.size() <= 5 && i + 1 == n.size() ? " or " : ", ";
-      out += n[i];
-    }
+    if (n.size() <= 5) return alternatives(n);
+    std::string out = "one of ";
+    for (std::size_t i = 0; i < n.size(); ++i) out += (i > 0 ? ", " : "") + n[i];
     return out;
   }
 

@@ -126,8 +126,9 @@
 // Errors (Result): levels outside 2–256, code sets not ascending or of fewer
 // than 2, an empty palette, a float, indexed or pre-multiplied target format,
 // amount outside 0–1 or NaN, an unknown method, a bad halftone size, screen,
-// blue-noise size or given mask, a negative or NaN palette spread, rows of
-// more than 2^28 pixels.
+// blue-noise size or given mask, a negative or NaN palette spread, a
+// setting the method does not read set away from its default, rows of more
+// than 2^28 pixels.
 //
 // Example (tested): a row of four pixels of sRGB code 128 dithered to 1 bit
 // by floyd-steinberg in encoded values is 1, 0, 1, 0 (0.502 → 1, error
@@ -176,14 +177,17 @@ enum class DitherMethod : std::uint8_t {
 enum class DitherFamily : std::uint8_t { Ordered, ErrorDiffusion };
 
 // The DitherOptions that only some methods read. Which method reads which
-// is data on the method table: `colourconv image` refuses an option given for
-// a method that would not read it, and names the methods that would.
+// is data on the method table: dither() refuses options set away from their
+// defaults for a method that would not read them, and `colourconv image`
+// refuses its flags given for one, naming the methods that would.
 enum class DitherSetting : std::uint8_t {
-  Serpentine,    // serpentine
-  Amount,        // amount
-  HalftoneSize,  // halftone_size
-  Screen,        // screen
-  BlueNoise,     // blue_noise_size, blue_noise_seed
+  Serpentine,     // serpentine
+  Amount,         // amount
+  HalftoneSize,   // halftone_size
+  Screen,         // screen
+  BlueNoise,      // blue_noise_size, blue_noise_seed
+  Mask,           // mask
+  PaletteSpread,  // palette_spread
 };
 
 struct DitherMethodInfo {
@@ -259,6 +263,9 @@ struct DitherTarget {
   static DitherTarget to_palette(Palette palette, MatchSpace match);
 };
 
+// The settings only some methods read (DitherSetting) stay at their
+// defaults for the others: dither() refuses one set for a method that would
+// ignore it, and names the methods that read it.
 struct DitherOptions {
   DitherMethod method = DitherMethod::FloydSteinberg;
   std::optional<Domain> domain;  // unset: Linear for diffusion, Encoded for ordered
