@@ -211,36 +211,46 @@ int run(const Options& o) {
   WriteOptions write_options;
   write_options.convert.threads = o.threads;
   ImageWriter out = take(ImageWriter::create(out_name, w, h, bg_description, write_options));
-  WriteReport written;
-  if (out.stored().format == bg_description.format &&
-      same_encoding(out.stored().space, bg_description.space)) {
-    // The file holds BG's pixels as they are: BG streams through by strips
-    // (read, composited, compressed while the next strip is read) of 64
-    // rows, which start the compression sooner than 256 did (a Display P3
-    // foreground over 1024² took 1.28× the same-space time with 64, against
-    // 1.4× with 256).
-    const std::size_t row = row_bytes(bg_description.format, w);
-    const std::size_t rows = std::clamp<std::size_t>((std::size_t{4} << 20) / row, 1, 64);
-    Image strip = take(Image::make(w, std::min(rows, h), bg_description.format));
-    strip.set_space(bg_description.space);
-    if (bg_description.palette) strip.set_palette(*bg_description.palette);
-    for (std::size_t y0 = 0; y0 < h; y0 += rows) {
-      const std::size_t n = std::min(rows, h - y0);
-      const ImageView v = n == strip.height() ? strip.view() : take(strip.view().crop(0, 0, w, n));
-      take(bg.read_rows(v));
-      wait_for_fg(fg_rows_for(y0 + n));
-      take(compositor.run(v, y0));
+  // BG streams through by strips (read, composited, compressed while the
+  // next strip is read) of 64 rows, which start the compression sooner than
+  // 256 did (a Display P3 foreground over 1024² took 1.28× the same-space
+  // time with 64, against 1.4× with 256). Where the file stores another
+  // format or space, each strip is converted to it by one plan.
+  const ImageDescription& stored = out.stored();
+  const bool as_is =
+      stored.format == bg_description.format && same_encoding(stored.space, bg_description.space);
+  std::optional<Pipeline> to_file;
+  if (!as_is) to_file.emplace(take(Pipeline::make(bg_description, stored, write_options.convert)));
+  const std::size_t row = row_bytes(bg_description.format, w);
+  const std::size_t rows = std::clamp<std::size_t>((std::size_t{4} << 20) / row, 1, 64);
+  const auto strip_of = [&](const ImageDescription& d) {
+    Image strip = take(Image::make(w, std::min(rows, h), d.format));
+    strip.set_space(d.space);
+    if (d.palette) strip.set_palette(*d.palette);
+    return strip;
+  };
+  Image strip = strip_of(bg_description);
+  std::optional<Image> converted;
+  if (to_file) converted = strip_of(stored);
+  for (std::size_t y0 = 0; y0 < h; y0 += rows) {
+    const std::size_t n = std::min(rows, h - y0);
+    const auto first_rows = [&](Image& image) {
+      return n == image.height() ? image.view() : take(image.view().crop(0, 0, w, n));
+    };
+    const ImageView v = first_rows(strip);
+    take(bg.read_rows(v));
+    wait_for_fg(fg_rows_for(y0 + n));
+    take(compositor.run(v, y0));
+    if (to_file) {
+      const ImageView c = first_rows(*converted);
+      take(convert(*to_file, v, c, RunOptions{o.threads, nullptr, y0}));
+      take(out.write_rows(c));
+    } else {
       take(out.write_rows(v));
     }
-    wait_for_fg(with_fg ? fg_image.height() : 0);  // all of FG: a bad file is refused whole
-    written = take(out.finish());
-  } else {
-    // The file stores another format (write_image converts): the whole image.
-    Image whole = take(bg.read_rest());
-    wait_for_fg(with_fg ? fg_image.height() : 0);
-    take(compositor.run(whole.view(), 0));
-    written = take(write_image(out_name, std::as_const(whole).view(), write_options));
   }
+  wait_for_fg(with_fg ? fg_image.height() : 0);  // all of FG: a bad file is refused whole
+  const WriteReport written = take(out.finish());
 
   report.text("op", std::string(composite_operator_name(options.op)));
   report.numbers("offset", {static_cast<double>(options.x), static_cast<double>(options.y)});
@@ -254,7 +264,7 @@ int run(const Options& o) {
   report.text("path", done.path);
   report.text("out_file", out_name);
   report.text("out_format", std::string(bg_description.format.name));
-  if (written.converted) report.text("stored_as", std::string(written.format.name));
+  if (!as_is) report.text("stored_as", std::string(stored.format.name));
   report.text("space_tag", written.space_tag);
   if (o.describe || o.output.json) report.write(stdout, o.output);
   return 0;

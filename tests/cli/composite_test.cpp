@@ -219,3 +219,31 @@ TEST_F(Composite, BadInputIsOneLineAndLeavesNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+// Where the file stores another format than the background's (OpenEXR holds
+// RGBA8888 as pre-multiplied half floats), each composited strip is
+// converted to it on the way out: the same pixels as compositing to PNG and
+// converting that file, and the report names both formats.
+TEST_F(Composite, IntoAFileOfAnotherFormatTheStripsAreConverted) {
+  const fs::path fg = png("fg", 5, 70, kHalfRed), bg = png("bg", 9, 150, kBlue);
+  const fs::path direct = dir_ / "direct.exr", via_png = dir_ / "via.png",
+                 via_exr = dir_ / "via.exr";
+  const Outcome r =
+      run({"composite", fg.string(), bg.string(), direct.string(), "--offset", "2,40", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(json(r)["out_format"], "RGBA8888");
+  EXPECT_EQ(json(r)["stored_as"], "RGBA16F_PRE");
+  ASSERT_EQ(
+      run({"composite", fg.string(), bg.string(), via_png.string(), "--offset", "2,40"}).status, 0);
+  ASSERT_EQ(run({"image", via_png.string(), via_exr.string()}).status, 0);
+  const fs::path a = dir_ / "a.raw", b = dir_ / "b.raw";
+  ASSERT_EQ(run({"image", direct.string(), a.string()}).status, 0);
+  ASSERT_EQ(run({"image", via_exr.string(), b.string()}).status, 0);
+  const std::string pixels = read_file(a);
+  EXPECT_EQ(pixels.size(), 9u * 150 * 8);  // four half floats a pixel
+  EXPECT_EQ(pixels, read_file(b));
+}
+
+}  // namespace
