@@ -130,6 +130,32 @@ BENCHMARK(BM_floyd_steinberg_palette16)
     ->ArgName("encoded")
     ->Unit(benchmark::kMillisecond);
 
+// The wavefront: Arg the workers (1: one pass on the calling thread), in
+// linear light; the same bytes for every count.
+void BM_floyd_steinberg_palette16_threads(benchmark::State& state) {
+  DitherOptions o = options(DitherMethod::FloydSteinberg, 0);
+  o.threads = static_cast<unsigned>(state.range(0));
+  run_dither(state, DitherTarget::to_palette(palette16()), o);
+}
+BENCHMARK(BM_floyd_steinberg_palette16_threads)
+    ->UseRealTime()
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond);
+
+void BM_floyd_steinberg_rgb565_threads(benchmark::State& state) {
+  DitherOptions o = options(DitherMethod::FloydSteinberg, 0);
+  o.threads = static_cast<unsigned>(state.range(0));
+  run_dither(state, DitherTarget::pixel_format(formats::RGB565), o);
+}
+BENCHMARK(BM_floyd_steinberg_rgb565_threads)
+    ->UseRealTime()
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond);
+
 void BM_floyd_steinberg_rgb565(benchmark::State& state) {
   run_dither(state, DitherTarget::pixel_format(formats::RGB565),
              options(DitherMethod::FloydSteinberg, state.range(0)));

@@ -968,6 +968,67 @@ TEST(Dither, OrderedGivesTheSameBytesOnEveryThreadCount) {
   }
 }
 
+// Error diffusion in raster order runs its rows as a wavefront: every
+// kernel, to grey, levels, a packed format and a palette, in both domains,
+// from a source with alpha too, gives the bytes of one pass on 2, 3 and 5
+// workers (more than this machine's cores: workers that are not scheduled
+// at once), at widths about the wavefront's block of 64 pixels and its lead,
+// and heights from one row. Serpentine order, which runs in one pass, too.
+TEST(Dither, ErrorDiffusionGivesTheSameBytesOnEveryThreadCount) {
+  const DitherTarget targets[] = {DitherTarget::grey(2), DitherTarget::per_channel(3),
+                                  DitherTarget::pixel_format(formats::RGBA4444),
+                                  DitherTarget::to_palette(*builtin_palette("ega"))};
+  for (const std::size_t w : {1, 5, 64, 69, 70, 131})
+    for (const std::size_t h : {1, 2, 9, 37}) {
+      const Image photo = test::photo_like_image(w, h, static_cast<std::uint32_t>(w + h));
+      Image translucent = converted(photo, formats::RGBA8888);
+      for (std::size_t y = 0; y < h; ++y)
+        for (std::size_t x = 0; x < w; ++x)
+          translucent.view().row(y)[4 * x + 3] = static_cast<std::byte>((x * 37 + y * 11) % 256);
+      for (const DitherMethodInfo& m : dither_methods()) {
+        if (m.family != DitherFamily::ErrorDiffusion) continue;
+        for (const DitherTarget& target : targets)
+          for (const Image* source : {&photo, static_cast<const Image*>(&translucent)})
+            for (const Domain d : {Domain::Linear, Domain::Encoded})
+              for (const bool serpentine : {false, true}) {
+                DitherOptions o = with(m.method, d);
+                o.serpentine = serpentine;
+                o.threads = 1;
+                const Result<Image> one = dither(source->view(), target, o);
+                ASSERT_TRUE(one) << m.name;
+                for (const unsigned threads : {2u, 3u, 5u}) {
+                  o.threads = threads;
+                  const Result<Image> many = dither(source->view(), target, o);
+                  ASSERT_TRUE(many);
+                  EXPECT_TRUE(same_pixels(*one, *many))
+                      << m.name << " " << w << "x" << h << " on " << threads << " threads";
+                }
+              }
+      }
+    }
+}
+
+// A row that cannot be read stops the wavefront with the error one pass
+// gives: the first bad row's, on every thread count.
+TEST(Dither, ErrorDiffusionReportsTheFirstBadRowOnEveryThreadCount) {
+  Image indexed = *Image::make(90, 40, formats::INDEXED8);
+  const Palette ega = *builtin_palette("ega");  // 64 entries
+  indexed.set_palette(ega);
+  for (std::size_t y = 0; y < 40; ++y)
+    for (std::size_t x = 0; x < 90; ++x)
+      indexed.view().row(y)[x] = static_cast<std::byte>((x + y) % ega.size());
+  indexed.view().row(23)[70] = std::byte{200};
+  indexed.view().row(31)[5] = std::byte{65};
+  for (const unsigned threads : {1u, 2u, 3u, 5u}) {
+    DitherOptions o = with(DitherMethod::Stucki);
+    o.threads = threads;
+    const Result<Image> r = dither(indexed.view(), DitherTarget::per_channel(2), o);
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().message, "pixel (70, 23) has index 200, beyond the palette's 64 entries")
+        << threads << " threads";
+  }
+}
+
 // ImageMagick's -dither names and other spellings of ours: case and
 // separators aside, a name is one name (NameTable).
 TEST(DitherNames, ImageMagicksSpellingsAreOurs) {

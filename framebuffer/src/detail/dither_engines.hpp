@@ -59,8 +59,13 @@ class ThresholdRows {
   std::optional<ClusteredDotScreen> screen_;
 };
 
+// In raster order rows run as a wavefront on `threads` workers (strips.hpp;
+// the bytes are the same for every count), each with its own copy of
+// `source` and `sink`, a streamed one used in row order; serpentine order
+// runs on the calling thread.
 Result<bool> run_error_diffusion(RowSource& source, RowSink& sink, const EnginePlan& plan,
-                                 DiffusionKernelId kernel, bool serpentine, float amount);
+                                 DiffusionKernelId kernel, bool serpentine, float amount,
+                                 unsigned threads);
 
 // `spread`: the reach of the threshold for a palette target (ignored for
 // levels). Rows run on `threads` workers (strips.hpp), each strip with its

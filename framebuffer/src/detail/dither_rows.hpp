@@ -68,6 +68,7 @@ class RowSource {
     height_ = height;
     provider_ = std::move(provider);
   }
+  bool streams() const noexcept { return static_cast<bool>(provider_); }
 
   // Display row y: `wanted` gets channels() values a pixel, `alpha` (when
   // has_alpha()) one straight alpha in 0–1 a pixel.
@@ -133,6 +134,7 @@ class RowSink {
   // `consumer` with its y.
   using RowConsumer = std::function<void(std::size_t y, const std::byte* row)>;
   void stream_rows(RowConsumer consumer) { consumer_ = std::move(consumer); }
+  bool streams() const noexcept { return static_cast<bool>(consumer_); }
 
  private:
   ImageView out_;

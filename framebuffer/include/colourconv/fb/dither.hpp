@@ -290,9 +290,13 @@ struct DitherOptions {
   LumaWeights luma = LumaWeights::Space;
   Domain luma_domain = Domain::Linear;
 
-  // Ordered dithering: workers for strips of rows (pipeline.hpp's
-  // RunOptions::threads; 0 every core); the bytes are the same for every
-  // count. Error diffusion runs on the calling thread.
+  // Workers (pipeline.hpp's RunOptions::threads; 0 every core); the bytes
+  // are the same for every count. Ordered dithering runs strips of rows on
+  // them. Error diffusion in raster order runs its rows as a wavefront, each
+  // row a block of 64 pixels (and the kernel's reach) behind the one above,
+  // so that every error is added in the order one pass adds it; in
+  // serpentine order a row needs all of the row above, and it runs on the
+  // calling thread.
   unsigned threads = 0;
 };
 
