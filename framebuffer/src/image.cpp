@@ -1,4 +1,5 @@
 #include "colourconv/fb/image.hpp"
+#include "colourconv/name_table.hpp"
 
 #include <charconv>
 #include <functional>
@@ -55,11 +56,12 @@ Result<ScanOrder> ScanOrder::check(std::size_t height) const {
 }
 
 Result<ScanOrder> scan_order_by_name(std::string_view name) {
-  if (name == "linear") return ScanOrder::linear();
-  if (name == "zx-spectrum" || name == "zx") return ScanOrder::zx_spectrum();
+  if (same_name(name, "linear")) return ScanOrder::linear();
+  if (same_name(name, "zx-spectrum") || same_name(name, "zx")) return ScanOrder::zx_spectrum();
   constexpr std::string_view prefix = "interleave:";
-  if (name.substr(0, prefix.size()) == prefix) {
-    const std::string_view digits = name.substr(prefix.size());
+  if (const std::size_t colon = name.find(':');
+      colon != std::string_view::npos && same_name(name.substr(0, colon + 1), prefix)) {
+    const std::string_view digits = name.substr(colon + 1);
     std::size_t n = 0;
     const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
     if (ec == std::errc{} && end == digits.data() + digits.size() && n >= 1 && n <= 1 << 16)

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <limits>
 
+#include "colourconv/name_table.hpp"
 #include "detail/format_table.hpp"
 
 namespace colourconv::fb {
@@ -77,16 +78,9 @@ constexpr FormatAlias kAliases[] = {
     {"RGBA_FLOAT", "RGBA32F"},
 };
 
-bool equal_ignoring_case(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) ==
-                  std::tolower(static_cast<unsigned char>(y));
-         });
-}
-
 const PixelFormat* find_format(std::string_view name) {
   for (const PixelFormat& p : kFormats)
-    if (equal_ignoring_case(p.name, name)) return &p;
+    if (same_name(p.name, name)) return &p;
   return nullptr;
 }
 
@@ -102,7 +96,7 @@ std::span<const FormatAlias> pixel_format_aliases() noexcept {
 Result<PixelFormat> pixel_format_by_name(std::string_view name) {
   if (const PixelFormat* p = find_format(name)) return *p;
   for (const FormatAlias& a : kAliases)
-    if (equal_ignoring_case(a.alias, name)) return *find_format(a.format);
+    if (same_name(a.alias, name)) return *find_format(a.format);
   std::string known;
   for (const PixelFormat& p : kFormats) {
     if (!known.empty()) known += ", ";

@@ -5,9 +5,14 @@
 #include <gtest/gtest.h>
 
 #include "colourconv/adaptation/chromatic_adaptation.hpp"
+#include "colourconv/colorimetry/illuminant.hpp"
+#include "colourconv/colorimetry/observer.hpp"
+#include "colourconv/colorimetry/white_point.hpp"
+#include "colourconv/conversion/colour_space.hpp"
 #include "colourconv/difference/delta_e.hpp"
 #include "colourconv/gamut/gamut_mapping.hpp"
 #include "colourconv/models/cmyk.hpp"
+#include "colourconv/models/rgb_space.hpp"
 
 namespace colourconv {
 namespace {
@@ -70,6 +75,35 @@ TEST(NameTable, EarlierSpellingsStillParse) {
   EXPECT_EQ(*black_generation_by_name("normalized"), BlackGeneration::normalised);
   EXPECT_EQ(*delta_e_method_by_name("DE2000"), DeltaEMethod::ciede2000);
   EXPECT_EQ(*delta_e_method_by_name("cie1976"), DeltaEMethod::cie1976);
+}
+
+// The parsers of names with parameters (RGB spaces, colour spaces,
+// illuminants, whites, observers) match the name part by the same rule as
+// NameTable: case and separators aside.
+TEST(NameTable, ParameterisedParsersMatchNamesByTheSameRule) {
+  EXPECT_EQ(rgb_space_by_name("Display_P3")->name, "display-p3");
+  EXPECT_EQ(rgb_space_by_name("DISPLAYP3")->name, "display-p3");
+  EXPECT_EQ(rgb_space_by_name("AdobeRGB")->name, "adobe-rgb");
+  EXPECT_EQ(rgb_space_by_name("Rec2020_Linear")->name, "rec2020-linear");
+  EXPECT_TRUE(rgb_space_by_name("Rec2020_Linear")->transfer.is_linear());
+  EXPECT_EQ(colour_space_by_name("OkLab", sRGB_space())->kind, SpaceKind::OKLab);
+  EXPECT_EQ(colour_space_by_name("LCh_uv", sRGB_space())->kind, SpaceKind::LCh_uv);
+  EXPECT_EQ(illuminant_by_name("d-65")->name, illuminant_by_name("D65")->name);
+  const xy d50 = *white_point_by_name("D_50", 2), want = *white_point_by_name("d50", 2);
+  EXPECT_EQ(d50.x, want.x);
+  EXPECT_EQ(d50.y, want.y);
+  EXPECT_EQ(*builtin_observer_degrees("CIE1931_2"), 2);
+  EXPECT_EQ(*builtin_observer_degrees("cie-1964"), 10);
+  EXPECT_FALSE(rgb_space_by_name("display p3"));  // spaces are not separators
+}
+
+// No two names one parser lists are the same name by that rule.
+TEST(NameTable, NoTwoListedNamesAreOneName) {
+  for (const std::vector<std::string>& names :
+       {rgb_space_names(), colour_space_names(), illuminant_names()})
+    for (std::size_t i = 0; i < names.size(); ++i)
+      for (std::size_t j = i + 1; j < names.size(); ++j)
+        EXPECT_FALSE(same_name(names[i], names[j])) << names[i] << " and " << names[j];
 }
 
 }  // namespace

@@ -5,6 +5,10 @@
 #include <bitset>
 #include <set>
 #include <string>
+#include <vector>
+
+#include "colourconv/fb/image.hpp"
+#include "colourconv/name_table.hpp"
 
 namespace colourconv::fb {
 namespace {
@@ -45,6 +49,23 @@ TEST(PixelFormat, NamesAreUniqueAndFoundWhateverTheirCase) {
     EXPECT_EQ(found->name, f.name);
   }
   EXPECT_GE(names.size(), 30u);
+}
+
+// Case and separators aside a name is one name (NameTable's rule), for
+// formats, their aliases and scan orders; and no two of the names are one.
+TEST(PixelFormat, NamesMatchCaseAndSeparatorsAside) {
+  EXPECT_EQ(pixel_format_by_name("rgba8888-pre")->name, "RGBA8888_PRE");
+  EXPECT_EQ(pixel_format_by_name("Rgb_565")->name, "RGB565");
+  EXPECT_EQ(pixel_format_by_name("DRM:xrgb8888")->name, pixel_format_by_name("drm:XRGB8888")->name);
+  EXPECT_EQ(scan_order_by_name("ZX_Spectrum")->kind, ScanOrderKind::ZXSpectrum);
+  EXPECT_EQ(scan_order_by_name("Inter-Leave:4")->ways, 4u);
+  EXPECT_FALSE(scan_order_by_name("interleave:0"));
+  std::vector<std::string_view> all;
+  for (const PixelFormat& f : pixel_formats()) all.push_back(f.name);
+  for (const FormatAlias& a : pixel_format_aliases()) all.push_back(a.alias);
+  for (std::size_t i = 0; i < all.size(); ++i)
+    for (std::size_t j = i + 1; j < all.size(); ++j)
+      EXPECT_FALSE(same_name(all[i], all[j])) << all[i] << " and " << all[j];
 }
 
 // Byte order in memory of the 8-bit formats, as the issue defines it.

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "colourconv/name_table.hpp"
 #include "detail/builtin_tables.hpp"
 #include "detail/embedded_data.hpp"
 #include "detail/text.hpp"
@@ -127,7 +128,7 @@ std::vector<std::string> illuminant_names() {
 Result<Illuminant> illuminant_by_name(std::string_view name) {
   const std::string n = detail::lower(name);
   for (const Tabulated& t : kTabulated) {
-    if (detail::lower(t.name) != n) continue;
+    if (!same_name(t.name, name)) continue;
     Illuminant ill{t.name, detail::builtin_spectrum(t.file, t.column, t.name, t.interpolation),
                    std::nullopt, t.daylight, false};
     if (t.nominal_CCT_K > 0) ill.defining_CCT_K = t.nominal_CCT_K * kNominalToActualCCT;
@@ -181,10 +182,9 @@ std::optional<xy> cie15_white_point(std::string_view name, int observer_degrees)
         parse_text_csv(detail::embedded_file("whitepoints.csv"), "whitepoints.csv");
     return t ? std::move(t).value() : TextTable{};
   }();
-  const std::string n = detail::lower(name);
   const std::string deg = std::to_string(observer_degrees);
   for (const std::vector<std::string>& row : table.rows) {
-    if (detail::lower(row[0]) != n || row[1] != deg) continue;
+    if (!same_name(row[0], name) || row[1] != deg) continue;
     const auto x = detail::parse_number(row[2]);
     const auto y = detail::parse_number(row[3]);
     if (x && y) return xy{*x, *y};

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "colourconv/name_table.hpp"
 #include "detail/builtin_tables.hpp"
 #include "detail/text.hpp"
 
@@ -34,9 +35,12 @@ const Observer& cie1964_10deg() {
 }
 
 Result<int> builtin_observer_degrees(std::string_view name) {
-  const std::string n = detail::lower(name);
-  if (n == "1931" || n == "2" || n == "cie1931" || n == "cie1931-2") return 2;
-  if (n == "1964" || n == "10" || n == "cie1964" || n == "cie1964-10") return 10;
+  const auto any_of = [&](std::initializer_list<std::string_view> names) {
+    return std::any_of(names.begin(), names.end(),
+                       [&](std::string_view n) { return same_name(name, n); });
+  };
+  if (any_of({"1931", "2", "cie1931", "cie1931-2"})) return 2;
+  if (any_of({"1964", "10", "cie1964", "cie1964-10"})) return 10;
   return Error{fmt::format("unknown observer '{}'; expected 1931 (or 2) or 1964 (or 10)", name)};
 }
 

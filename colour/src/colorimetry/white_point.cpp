@@ -6,6 +6,7 @@
 
 #include "colourconv/colorimetry/illuminant.hpp"
 #include "colourconv/colorimetry/tristimulus.hpp"
+#include "colourconv/name_table.hpp"
 #include "detail/text.hpp"
 
 namespace colourconv {
@@ -25,9 +26,8 @@ Result<std::optional<xy>> given_or_tabulated(std::string_view name, int field_de
                       name)};
     return std::optional<xy>(xy{*x, *y});
   }
-  const std::string n = detail::lower(name);
-  if (field_degrees == 2 && n == "d65") return std::optional<xy>(kD65_RGB);
-  if (field_degrees == 2 && n == "d50") return std::optional<xy>(kD50_RGB);
+  if (field_degrees == 2 && same_name(name, "d65")) return std::optional<xy>(kD65_RGB);
+  if (field_degrees == 2 && same_name(name, "d50")) return std::optional<xy>(kD50_RGB);
   if (field_degrees != 0)
     if (auto w = cie15_white_point(name, field_degrees)) return std::optional<xy>(*w);
   return std::optional<xy>();

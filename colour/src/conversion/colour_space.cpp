@@ -14,6 +14,7 @@
 #include "colourconv/models/lch.hpp"
 #include "colourconv/models/luv.hpp"
 #include "colourconv/models/oklab.hpp"
+#include "colourconv/name_table.hpp"
 #include "detail/text.hpp"
 
 namespace colourconv {
@@ -112,7 +113,7 @@ bool ColourSpace::over_rgb() const noexcept {
 Result<ColourSpace> colour_space_by_name(std::string_view name, const RgbSpace& rgb) {
   const std::string n = detail::lower(name);
   for (const Named& k : kNames)
-    if (n == k.name) return ColourSpace{k.kind, k.name, rgb};
+    if (same_name(name, k.name)) return ColourSpace{k.kind, k.name, rgb};
   if (is_hlg_name(n)) return hlg_space(name);
   Result<RgbSpace> space = rgb_space_by_name(name);
   if (space) return ColourSpace{SpaceKind::RGB, space->name, *space};

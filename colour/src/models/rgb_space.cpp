@@ -4,6 +4,7 @@
 
 #include "colourconv/colorimetry/illuminant.hpp"
 #include "colourconv/colorimetry/white_point.hpp"
+#include "colourconv/name_table.hpp"
 #include "detail/text.hpp"
 
 #include <cmath>
@@ -158,10 +159,10 @@ Result<RgbSpace> rgb_space_by_name(std::string_view name) {
   const std::string n = detail::lower(name);
   if (n.rfind("rgb:", 0) == 0) return parse_custom(name);
   for (const BuiltIn& b : kBuiltIns) {
-    if (n == b.name) return make(b);
-    if (n == std::string(b.name) + "-linear") {
+    if (same_name(name, b.name)) return make(b);
+    if (const std::string linear = std::string(b.name) + "-linear"; same_name(name, linear)) {
       RgbSpace s = make(b);
-      s.name = n;
+      s.name = linear;
       s.transfer = TransferFunction(TransferKind::linear);
       return s;
     }
