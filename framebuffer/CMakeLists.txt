@@ -10,6 +10,14 @@ target_link_libraries(colourconv_framebuffer PUBLIC colourconv::colour colourcon
 # share one pool with a host application that uses oneTBB itself.
 find_package(TBB REQUIRED)
 target_link_libraries(colourconv_framebuffer PRIVATE TBB::tbb)
+
+# SIMD kernels are written once with Google Highway (src/detail/simd_targets.hpp)
+# and compiled for every target it can attain here, the portable fallback
+# (EMU128) included, which the tests compare with the others.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(COLOURCONV_HWY REQUIRED IMPORTED_TARGET libhwy)
+target_link_libraries(colourconv_framebuffer PRIVATE PkgConfig::COLOURCONV_HWY)
+target_compile_definitions(colourconv_framebuffer PRIVATE HWY_COMPILE_ALL_ATTAINABLE)
 set_target_properties(colourconv_framebuffer PROPERTIES OUTPUT_NAME colourconv-framebuffer)
 
 # The file I/O (src/io/): PNGs through libpng (their image data deflated by
@@ -19,7 +27,6 @@ set_target_properties(colourconv_framebuffer PROPERTIES OUTPUT_NAME colourconv-f
 # includes them. Both come from pkg-config; imported targets put their include
 # folders on the command line as system folders, which keeps their headers'
 # warnings out of ours.
-find_package(PkgConfig REQUIRED)
 pkg_check_modules(COLOURCONV_IO REQUIRED IMPORTED_TARGET libpng zlib lcms2)
 target_link_libraries(colourconv_framebuffer PRIVATE PkgConfig::COLOURCONV_IO ${CMAKE_DL_LIBS})
 

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "colourconv/fb/sample_rules.hpp"
+#include "framebuffer/byte_pairs.hpp"
 
 namespace colourconv::fb {
 namespace {
@@ -593,7 +594,8 @@ TEST(CompositeImages, EveryBackgroundFormat) {
   }
 }
 
-// The fast path (AVX2 and its scalar loop) writes the bytes of the general
+// The fast path (its best target and Highway's portable fallback; every
+// target: detail/src_over_kernels_test.cpp) writes the bytes of the general
 // path, for straight and pre-multiplied foregrounds onto pre-multiplied
 // backgrounds (a straight background composites in float) and opaque
 // three-byte ones, both channel orders, every width 1–41 (every vector
@@ -603,8 +605,7 @@ TEST(CompositeImages, FastPathEqualsGeneralPath) {
       {RGBA8888_PRE, RGBA8888_PRE}, {RGBA8888, RGBA8888_PRE}, {BGRA8888_PRE, BGRA8888_PRE},
       {BGRA8888, BGRA8888_PRE},     {RGBA8888, RGB888},       {RGBA8888_PRE, RGB888},
       {BGRA8888, BGR888},           {BGRA8888_PRE, BGR888}};
-  std::vector<SimdLevel> levels = {SimdLevel::Scalar};
-  if (cpu_simd_level() != SimdLevel::Scalar) levels.push_back(SimdLevel::AVX2);
+  const std::vector<SimdLevel> levels = {SimdLevel::Scalar, SimdLevel::Best};
   for (const auto& [ff, bf] : pairs) {
     SCOPED_TRACE(std::string(ff.name) + " over " + std::string(bf.name));
     // Random bytes: pre-multiplied inputs include invalid colours above α.
@@ -635,21 +636,12 @@ TEST(CompositeImages, FastPathEqualsGeneralPath) {
           const auto r = composite(fg.view(), got.view(), fast);
           ASSERT_TRUE(r);
           EXPECT_EQ(r->path.substr(0, 9), "src-over-");
-          EXPECT_EQ(r->path.substr(r->path.find('/')),
-                    level == SimdLevel::Scalar ? "/scalar" : "/avx2");
           ASSERT_TRUE(std::equal(got.bytes().begin(), got.bytes().end(), want.bytes().begin()))
               << r->path << " width " << w << " background alpha case " << alpha;
         }
       }
-    // Every byte pair: fg pixel (x, y) is (x, 255 − x, x/2, y), the background
-    // a random image of the same size.
-    Image fg = *Image::make(256, 256, ff);
-    for (std::size_t y = 0; y < 256; ++y)
-      for (std::size_t x = 0; x < 256; ++x) {
-        std::byte* p = fg.view().row(y) + 4 * x;
-        p[0] = std::byte(x), p[1] = std::byte(255 - x), p[2] = std::byte(x / 2),
-        p[3] = std::byte(y);
-      }
+    // Every byte pair, the background a random image of the same size.
+    const Image fg = test::every_colour_alpha_pair(ff);
     for (const bool opaque : {false, true}) {
       if (opaque && !bg_alpha) continue;
       Image bg = random_image(bf, 256, 256, 0);

@@ -1,111 +1,126 @@
-#include "detail/composite_src_over.hpp"
+// The src-over kernels, written once with Highway and compiled for every
+// target (simd_targets.hpp). This file is included once per target by
+// foreach_target.h.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "detail/composite_src_over.cpp"
+#include <hwy/foreach_target.h>  // must come before highway.h
 
-#include <immintrin.h>
+#include <hwy/highway.h>
 
 #include <algorithm>
-#include <cstring>
+#include <cstdint>
 
 #include "colourconv/fb/composite.hpp"
 #include "colourconv/fb/premultiply.hpp"
+#include "detail/composite_src_over.hpp"
+#include "detail/simd_targets.hpp"
 
+#ifndef COLOURCONV_COMPOSITE_SRC_OVER_ONCE
+#define COLOURCONV_COMPOSITE_SRC_OVER_ONCE
 namespace colourconv::fb::detail {
-
 namespace {
 
-Rgba8 load_pixel(const std::byte* p) noexcept {
-  return {static_cast<std::uint8_t>(p[0]), static_cast<std::uint8_t>(p[1]),
-          static_cast<std::uint8_t>(p[2]), static_cast<std::uint8_t>(p[3])};
+// One pixel, the reference the vectors reproduce: the general path's
+// arithmetic (premultiply exactly, then src-over) on Rgba8, with an opaque
+// background read as alpha 255 (src-over onto it leaves 255, where
+// un-pre-multiplying changes nothing). The three colour bytes are treated
+// alike, so R, G, B and B, G, R rows both pass through unchanged in order.
+template <bool FgPre, int BgBytes>
+void src_over_pixel(const std::uint8_t* f, std::uint8_t* b) noexcept {
+  const Rgba8 fg{f[0], f[1], f[2], f[3]};
+  const Rgba8 s = FgPre ? fg : premultiply(fg);
+  const Rgba8 d{b[0], b[1], b[2], BgBytes == 4 ? b[3] : std::uint8_t{255}};
+  const Rgba8 r = composite(CompositeOperator::SrcOver, s, d);
+  b[0] = r.r, b[1] = r.g, b[2] = r.b;
+  if constexpr (BgBytes == 4) b[3] = r.a;
 }
 
-void store_pixel(std::byte* p, const Rgba8& c) noexcept {
-  p[0] = std::byte{c.r}, p[1] = std::byte{c.g}, p[2] = std::byte{c.b}, p[3] = std::byte{c.a};
+}  // namespace
+}  // namespace colourconv::fb::detail
+#endif
+
+HWY_BEFORE_NAMESPACE();
+namespace colourconv::fb::detail::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+// round(x·y/255) in 16-bit lanes: Blinn's multiply (t = x·y + 128 ≤ 65153
+// and t + (t >> 8) ≤ 65407 both fit), exactly multiply_255.
+template <class D, class V>
+HWY_INLINE V Multiply255(D d, V x, V y) {
+  const V t = hn::Add(hn::Mul(x, y), hn::Set(d, 128));
+  return hn::ShiftRight<8>(hn::Add(t, hn::ShiftRight<8>(t)));
 }
 
-// --- scalar: the reference -----------------------------------------------------
-
-// The three colour bytes are treated alike, so R, G, B and B, G, R rows both
-// pass through Rgba8 unchanged in order.
-template <bool FgPre>
-void src_over_scalar(const std::byte* fg, std::byte* bg, std::size_t width) noexcept {
-  for (std::size_t x = 0; x < width; ++x, fg += 4, bg += 4) {
-    const Rgba8 s = FgPre ? load_pixel(fg) : premultiply(load_pixel(fg));
-    store_pixel(bg, composite(CompositeOperator::SrcOver, s, load_pixel(bg)));
-  }
-}
-
-// --- AVX2: 8 pixels a step -----------------------------------------------------
-
-// round(x·y/255) on 32 byte lanes: Blinn's multiply in 16-bit lanes
-// (t = x·y + 128 ≤ 65153 and t + (t >> 8) ≤ 65407 both fit), exactly
-// multiply_255. Unpacking and packing work within the same 128-bit halves,
-// so the bytes come back in their places.
-__attribute__((target("avx2"))) inline __m256i multiply_255_avx2(__m256i x, __m256i y) noexcept {
-  const __m256i zero = _mm256_setzero_si256(), bias = _mm256_set1_epi16(128);
-  __m256i lo = _mm256_add_epi16(
-      _mm256_mullo_epi16(_mm256_unpacklo_epi8(x, zero), _mm256_unpacklo_epi8(y, zero)), bias);
-  __m256i hi = _mm256_add_epi16(
-      _mm256_mullo_epi16(_mm256_unpackhi_epi8(x, zero), _mm256_unpackhi_epi8(y, zero)), bias);
-  lo = _mm256_srli_epi16(_mm256_add_epi16(lo, _mm256_srli_epi16(lo, 8)), 8);
-  hi = _mm256_srli_epi16(_mm256_add_epi16(hi, _mm256_srli_epi16(hi, 8)), 8);
-  return _mm256_packus_epi16(lo, hi);
-}
-
-template <bool FgPre>
-__attribute__((target("avx2"))) void src_over_avx2(const std::byte* fg, std::byte* bg,
-                                                   std::size_t width) noexcept {
-  // Each pixel's byte 3 (its alpha) copied to all four of its bytes.
-  const __m256i spread_alpha =
-      _mm256_setr_epi8(3, 3, 3, 3, 7, 7, 7, 7, 11, 11, 11, 11, 15, 15, 15, 15, 3, 3, 3, 3, 7, 7, 7,
-                       7, 11, 11, 11, 11, 15, 15, 15, 15);
-  const __m256i alpha_bytes = _mm256_set1_epi32(static_cast<int>(0xFF000000u));
-  const __m256i ones = _mm256_set1_epi8(-1);
+// Lanes(d16) pixels a step: the samples de-interleaved into one vector a
+// channel, widened to 16 bits; s + round(d·(255 − α_s)/255), at most 255
+// (composite()'s saturating src-over), narrowed and interleaved back. (Not
+// noexcept: Highway's dispatch table takes plain function types.)
+template <bool FgPre, int BgBytes>
+void SrcOverRow(const std::byte* fg_bytes, std::byte* bg_bytes, std::size_t width) {
+  const auto* HWY_RESTRICT fg = reinterpret_cast<const std::uint8_t*>(fg_bytes);
+  auto* HWY_RESTRICT bg = reinterpret_cast<std::uint8_t*>(bg_bytes);
+  const hn::ScalableTag<std::uint16_t> d16;
+  const hn::Rebind<std::uint8_t, decltype(d16)> d8;
+  using V = hn::Vec<decltype(d16)>;
+  const std::size_t n = hn::Lanes(d16);
+  const V full = hn::Set(d16, 255);
+  const auto over = [&](V s, V d, V inverse) {
+    return hn::Min(hn::Add(s, Multiply255(d16, d, inverse)), full);
+  };
   std::size_t x = 0;
-  for (; x + 8 <= width; x += 8) {
-    __m256i s = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(fg + 4 * x));
-    const __m256i d = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(bg + 4 * x));
-    const __m256i as = _mm256_shuffle_epi8(s, spread_alpha);
-    if constexpr (!FgPre) s = _mm256_blendv_epi8(multiply_255_avx2(s, as), s, alpha_bytes);
-    // s + round(d·(255 − α_s)/255), saturated: composite()'s src-over.
-    const __m256i r = _mm256_adds_epu8(s, multiply_255_avx2(d, _mm256_xor_si256(as, ones)));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(bg + 4 * x), r);
-  }
-  src_over_scalar<FgPre>(fg + 4 * x, bg + 4 * x, width - x);
-}
-
-// --- an opaque three-byte background -----------------------------------------
-
-// An opaque background is a pre-multiplied one whose alpha is 255, and
-// src-over onto it leaves alpha 255, where un-pre-multiplying changes
-// nothing: so the four-byte kernel runs on the row widened, a block at a
-// time, and the colour bytes are taken back.
-template <SrcOverKernel Four>
-void src_over_opaque(const std::byte* fg, std::byte* bg, std::size_t width) noexcept {
-  constexpr std::size_t kBlock = 256;
-  alignas(64) std::byte wide[4 * kBlock];
-  for (std::size_t x = 0; x < width; x += kBlock) {
-    const std::size_t n = std::min(kBlock, width - x);
-    std::byte* b = bg + 3 * x;
-    for (std::size_t i = 0; i < n; ++i) {
-      wide[4 * i] = b[3 * i], wide[4 * i + 1] = b[3 * i + 1], wide[4 * i + 2] = b[3 * i + 2];
-      wide[4 * i + 3] = std::byte{255};
+  for (; x + n <= width; x += n) {
+    hn::Vec<decltype(d8)> r8, g8, b8, a8;
+    hn::LoadInterleaved4(d8, fg + 4 * x, r8, g8, b8, a8);
+    V r = hn::PromoteTo(d16, r8), g = hn::PromoteTo(d16, g8), b = hn::PromoteTo(d16, b8);
+    const V a = hn::PromoteTo(d16, a8);
+    if constexpr (!FgPre) {
+      r = Multiply255(d16, r, a), g = Multiply255(d16, g, a), b = Multiply255(d16, b, a);
     }
-    Four(fg + 4 * x, wide, n);
-    for (std::size_t i = 0; i < n; ++i)
-      b[3 * i] = wide[4 * i], b[3 * i + 1] = wide[4 * i + 1], b[3 * i + 2] = wide[4 * i + 2];
+    const V inverse = hn::Sub(full, a);
+    hn::Vec<decltype(d8)> dr8, dg8, db8, da8;
+    if constexpr (BgBytes == 4) {
+      hn::LoadInterleaved4(d8, bg + 4 * x, dr8, dg8, db8, da8);
+    } else {
+      hn::LoadInterleaved3(d8, bg + 3 * x, dr8, dg8, db8);
+    }
+    const auto narrow = [&](V v) { return hn::TruncateTo(d8, v); };
+    const auto out_r = narrow(over(r, hn::PromoteTo(d16, dr8), inverse));
+    const auto out_g = narrow(over(g, hn::PromoteTo(d16, dg8), inverse));
+    const auto out_b = narrow(over(b, hn::PromoteTo(d16, db8), inverse));
+    if constexpr (BgBytes == 4) {
+      const auto out_a = narrow(over(a, hn::PromoteTo(d16, da8), inverse));
+      hn::StoreInterleaved4(out_r, out_g, out_b, out_a, d8, bg + 4 * x);
+    } else {
+      hn::StoreInterleaved3(out_r, out_g, out_b, d8, bg + 3 * x);
+    }
   }
+  for (; x < width; ++x) src_over_pixel<FgPre, BgBytes>(fg + 4 * x, bg + BgBytes * x);
 }
 
-struct Kernels {
-  SrcOverKernel scalar, avx2;
-};
-
-template <bool FgPre, bool OpaqueBg>
-constexpr Kernels kernels() {
-  if constexpr (OpaqueBg)
-    return {src_over_opaque<src_over_scalar<FgPre>>, src_over_opaque<src_over_avx2<FgPre>>};
-  else
-    return {src_over_scalar<FgPre>, src_over_avx2<FgPre>};
+void SrcOverStraightOntoPremultiplied(const std::byte* fg, std::byte* bg, std::size_t w) {
+  SrcOverRow<false, 4>(fg, bg, w);
 }
+void SrcOverPremultipliedOntoPremultiplied(const std::byte* fg, std::byte* bg, std::size_t w) {
+  SrcOverRow<true, 4>(fg, bg, w);
+}
+void SrcOverStraightOntoOpaque(const std::byte* fg, std::byte* bg, std::size_t w) {
+  SrcOverRow<false, 3>(fg, bg, w);
+}
+void SrcOverPremultipliedOntoOpaque(const std::byte* fg, std::byte* bg, std::size_t w) {
+  SrcOverRow<true, 3>(fg, bg, w);
+}
+
+}  // namespace colourconv::fb::detail::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace colourconv::fb::detail {
+namespace {
+
+HWY_EXPORT(SrcOverStraightOntoPremultiplied);
+HWY_EXPORT(SrcOverPremultipliedOntoPremultiplied);
+HWY_EXPORT(SrcOverStraightOntoOpaque);
+HWY_EXPORT(SrcOverPremultipliedOntoOpaque);
 
 bool four_bytes(const PixelFormat& f) {
   using namespace formats;
@@ -126,6 +141,11 @@ std::string lower(std::string_view s) {
 
 std::optional<SrcOverPath> find_src_over_kernel(const PixelFormat& fg, const PixelFormat& bg,
                                                 SimdLevel level) {
+  return find_src_over_kernel(fg, bg, simd_target_for(level));
+}
+
+std::optional<SrcOverPath> find_src_over_kernel(const PixelFormat& fg, const PixelFormat& bg,
+                                                const SimdTarget& target) {
   const bool opaque = opaque_three_bytes(bg);
   if (!four_bytes(fg) || !(four_bytes(bg) || opaque)) return std::nullopt;
   // The same colour order: R at byte 0 on both sides, or B on both.
@@ -133,13 +153,12 @@ std::optional<SrcOverPath> find_src_over_kernel(const PixelFormat& fg, const Pix
   // A straight background composites in float (composite.hpp).
   if (!opaque && bg.alpha != AlphaKind::Premultiplied) return std::nullopt;
   const bool pre = fg.alpha == AlphaKind::Premultiplied;
-  const Kernels k = opaque ? (pre ? kernels<true, true>() : kernels<false, true>())
-                           : (pre ? kernels<true, false>() : kernels<false, false>());
-  SimdLevel have = cpu_simd_level();
-  if (level != SimdLevel::Best && level < have) have = level;
-  // AVX-512 machines run the AVX2 kernel: it is bound by memory (about 80 %
-  // of memcpy's speed), and a 512-bit version measured slower (0.69×).
-  const bool avx2 = have == SimdLevel::AVX2 || have == SimdLevel::AVX512;
+  const std::size_t i = dispatch_index(target.bits);
+  const SrcOverKernel kernel =
+      opaque ? (pre ? HWY_DISPATCH_TABLE(SrcOverPremultipliedOntoOpaque)[i]
+                    : HWY_DISPATCH_TABLE(SrcOverStraightOntoOpaque)[i])
+             : (pre ? HWY_DISPATCH_TABLE(SrcOverPremultipliedOntoPremultiplied)[i]
+                    : HWY_DISPATCH_TABLE(SrcOverStraightOntoPremultiplied)[i]);
   // Built with += (g++ 12 reports a false -Wrestrict in operator+ chains).
   std::string name = "src-over-";
   name += lower(fg.name);
@@ -147,8 +166,10 @@ std::optional<SrcOverPath> find_src_over_kernel(const PixelFormat& fg, const Pix
     name += '-';
     name += lower(bg.name);
   }
-  name += avx2 ? "/avx2" : "/scalar";
-  return SrcOverPath{name, avx2 ? k.avx2 : k.scalar};
+  name += '/';
+  name += target.name;
+  return SrcOverPath{name, kernel};
 }
 
 }  // namespace colourconv::fb::detail
+#endif  // HWY_ONCE
