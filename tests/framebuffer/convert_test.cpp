@@ -289,16 +289,15 @@ TEST(SampleRules, NarrowingPicksTheNearestReplicatedLevel) {
 
 // --- fast paths -------------------------------------------------------------------
 
+// The fallback and the best target here (every target:
+// detail/fast_path_kernels_test.cpp).
 std::vector<SimdLevel> levels_here() {
-  std::vector<SimdLevel> levels = {SimdLevel::Scalar};
-  if (cpu_simd_level() >= SimdLevel::AVX2) levels.push_back(SimdLevel::AVX2);
-  if (cpu_simd_level() >= SimdLevel::AVX512) levels.push_back(SimdLevel::AVX512);
-  return levels;
+  return {SimdLevel::Scalar, SimdLevel::Best};
 }
 
-// Every pair that has a fast path, at every SIMD level this CPU runs, on rows
-// of every width from 1 to 70 (all the vector loops' tails) with odd strides:
-// the same bytes as the general path.
+// Every pair that has a fast path, at the fallback and the best target, on
+// rows of every width from 1 to 70 (all the vector loops' tails) with odd
+// strides, through convert(): the same bytes as the general path.
 TEST(Convert, FastPathsWriteTheGeneralPathsBytes) {
   int fast_pairs = 0;
   for (const PixelFormat& a : pixel_formats()) {
@@ -323,7 +322,6 @@ TEST(Convert, FastPathsWriteTheGeneralPathsBytes) {
           use_general.fast_paths = false;
           const auto r = convert(src.view(), fast.view(), use_fast);
           ASSERT_TRUE(r);
-          EXPECT_NE(r->path.find(simd_level_name(level)), std::string::npos) << r->path;
           ASSERT_TRUE(convert(src.view(), general.view(), use_general));
           ASSERT_EQ(std::memcmp(fast.bytes().data(), general.bytes().data(), fast.bytes().size()),
                     0);

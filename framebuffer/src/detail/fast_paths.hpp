@@ -1,6 +1,6 @@
-// The row kernels behind convert()'s fast paths. Each has a scalar loop (the
-// reference the tests compare against) and AVX2 and AVX-512 versions selected
-// at run time; all three write the bytes the general path writes.
+// The row kernels behind convert()'s fast paths, written once with Highway
+// for every SIMD target (simd_targets.hpp); on every target each writes the
+// bytes the general path writes (tested on every target the machine has).
 #pragma once
 
 #include <array>
@@ -11,6 +11,7 @@
 
 #include "colourconv/fb/convert.hpp"
 #include "colourconv/fb/pixel_format.hpp"
+#include "detail/simd_targets.hpp"
 
 namespace colourconv::fb::detail {
 
@@ -25,17 +26,19 @@ struct KernelParams {
 };
 
 using RowKernel = void (*)(const std::byte* src, std::byte* dst, std::size_t width,
-                           const KernelParams& params) noexcept;
+                           const KernelParams& params);
 
 struct FastPath {
-  std::string name;  // "rgb888-bgr888/avx512"
+  std::string name;  // "rgb888-bgr888/avx3": the formats and the target
   RowKernel kernel = nullptr;
   KernelParams params;
 };
 
 // The fast path for a pair of formats (same RGB space, no palette), if there
-// is one, at the widest SIMD level ≤ `level` the CPU has.
+// is one, at the best target `level` allows (simd_target_for), or at `target`.
 std::optional<FastPath> find_fast_path(const PixelFormat& src, const PixelFormat& dst,
                                        SimdLevel level);
+std::optional<FastPath> find_fast_path(const PixelFormat& src, const PixelFormat& dst,
+                                       const SimdTarget& target);
 
 }  // namespace colourconv::fb::detail
