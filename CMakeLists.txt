@@ -14,6 +14,9 @@ option(COLOURCONV_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(COLOURCONV_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(COLOURCONV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(COLOURCONV_WERROR "Treat warnings as errors" OFF)
+option(COLOURCONV_OIIO_MODULE
+       "Build the OpenImageIO module (TIFF, JPEG, OpenEXR, ... files); without it those files are refused with a message"
+       ON)
 
 # Warnings and floating point: -ffp-contract=off forbids the compiler from
 # fusing a*b+c into an FMA, so that scalar and SIMD paths round identically

@@ -19,4 +19,6 @@ target_link_libraries(colourconv PRIVATE colourconv::framebuffer colourconv::col
 # The OpenImageIO module goes where the executable looks for it
 # (framebuffer/CMakeLists.txt).
 install(TARGETS colourconv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS colourconv_oiio LIBRARY DESTINATION ${COLOURCONV_MODULE_INSTALL_DIR})
+if(COLOURCONV_OIIO_MODULE)
+  install(TARGETS colourconv_oiio LIBRARY DESTINATION ${COLOURCONV_MODULE_INSTALL_DIR})
+endif()

@@ -57,15 +57,17 @@ file(RELATIVE_PATH colourconv_module_relative_dir ${colourconv_bindir} ${colourc
 set_property(SOURCE src/io/module_loader.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              COLOURCONV_MODULE_RELATIVE_DIR="${colourconv_module_relative_dir}")
 
-pkg_check_modules(COLOURCONV_OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
-add_library(colourconv_oiio MODULE modules/oiio_module.cpp)
-target_include_directories(colourconv_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_features(colourconv_oiio PRIVATE cxx_std_20)
-target_link_libraries(colourconv_oiio PRIVATE PkgConfig::COLOURCONV_OIIO colourconv_options)
-set_target_properties(colourconv_oiio PROPERTIES
-  OUTPUT_NAME colourconv-oiio
-  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/colourconv
-  CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON)
-# Whatever links the library runs with the module beside it.
-add_dependencies(colourconv_framebuffer colourconv_oiio)
+if(COLOURCONV_OIIO_MODULE)
+  pkg_check_modules(COLOURCONV_OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+  add_library(colourconv_oiio MODULE modules/oiio_module.cpp)
+  target_include_directories(colourconv_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_features(colourconv_oiio PRIVATE cxx_std_20)
+  target_link_libraries(colourconv_oiio PRIVATE PkgConfig::COLOURCONV_OIIO colourconv_options)
+  set_target_properties(colourconv_oiio PROPERTIES
+    OUTPUT_NAME colourconv-oiio
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/colourconv
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON)
+  # Whatever links the library runs with the module beside it.
+  add_dependencies(colourconv_framebuffer colourconv_oiio)
+endif()

@@ -1,3 +1,7 @@
+if(NOT COLOURCONV_OIIO_MODULE)
+  message(FATAL_ERROR "The tests read TIFF, JPEG and OpenEXR files: they need the OpenImageIO "
+                      "module (COLOURCONV_OIIO_MODULE=ON), or COLOURCONV_BUILD_TESTS=OFF")
+endif()
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
