@@ -490,8 +490,12 @@ Result<Compositor> Compositor::make(ConstImageView fg, const ImageDescription& b
     return Compositor(std::move(impl));
   }
   const bool encoded = o.domain == Domain::Encoded || bg.space.transfer.is_linear();
+  // Onto a straight-alpha background the kernel is the float route in
+  // encoded values (in linear light a pre-multiplied foreground is
+  // un-pre-multiplied and pre-multiplied again on the way).
+  const bool straight_bg = bg.format.has_alpha() && bg.format.alpha != AlphaKind::Premultiplied;
   if (o.fast_paths && o.op == CompositeOperator::SrcOver && o.opacity == 1 && encoded &&
-      same_encoding(fg.space(), bg.space)) {
+      (!straight_bg || o.domain == Domain::Encoded) && same_encoding(fg.space(), bg.space)) {
     if (const auto fast = detail::find_src_over_kernel(fg.format(), bg.format, o.simd)) {
       const unsigned threads = o.convert.threads;
       const auto kernel = fast->kernel;

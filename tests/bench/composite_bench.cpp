@@ -108,8 +108,8 @@ BENCHMARK_CAPTURE(src_over, RGBA8888_PRE_general, RGBA8888_PRE, RGBA8888_PRE, Si
                   false, false)
     ->Arg(2048)
     ->Unit(benchmark::kMillisecond);
-// Straight onto straight (PNG's form, and ImageMagick's work below): the float
-// working form, random and opaque backgrounds.
+// Straight onto straight (PNG's form, and ImageMagick's work below): the
+// float-lane kernel (the float route's bytes), random and opaque backgrounds.
 BENCHMARK_CAPTURE(src_over, RGBA8888, RGBA8888, RGBA8888, SimdLevel::Best, true, false)
     ->Arg(2048)
     ->Arg(4096)

@@ -604,7 +604,8 @@ TEST(CompositeImages, FastPathEqualsGeneralPath) {
   const std::vector<std::pair<PixelFormat, PixelFormat>> pairs = {
       {RGBA8888_PRE, RGBA8888_PRE}, {RGBA8888, RGBA8888_PRE}, {BGRA8888_PRE, BGRA8888_PRE},
       {BGRA8888, BGRA8888_PRE},     {RGBA8888, RGB888},       {RGBA8888_PRE, RGB888},
-      {BGRA8888, BGR888},           {BGRA8888_PRE, BGR888}};
+      {BGRA8888, BGR888},           {BGRA8888_PRE, BGR888},   {RGBA8888, RGBA8888},
+      {RGBA8888_PRE, RGBA8888},     {BGRA8888, BGRA8888},     {BGRA8888_PRE, BGRA8888}};
   const std::vector<SimdLevel> levels = {SimdLevel::Scalar, SimdLevel::Best};
   for (const auto& [ff, bf] : pairs) {
     SCOPED_TRACE(std::string(ff.name) + " over " + std::string(bf.name));
@@ -720,8 +721,7 @@ TEST(CompositeImages, StraightBackgroundsGetTheExactResultRounded) {
       o.op = p.op;
       o.fast_paths = fast;
       const auto r = composite(fg.view(), bg.view(), o);
-      ASSERT_TRUE(r);
-      EXPECT_EQ(r->path, "general/float");
+      ASSERT_TRUE(r);  // src-over with fast paths: the float-lane kernel
       for (std::size_t y = 0; y < 32; ++y)
         for (std::size_t x = 0; x < 64; ++x) {
           const Rgba8 a = pixel(fg, x, y), b = pixel(bg0, x, y), got = pixel(bg, x, y);

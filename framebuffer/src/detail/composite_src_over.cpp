@@ -12,6 +12,7 @@
 
 #include "colourconv/fb/composite.hpp"
 #include "colourconv/fb/premultiply.hpp"
+#include "colourconv/fb/sample_rules.hpp"
 #include "detail/composite_src_over.hpp"
 #include "detail/simd_targets.hpp"
 
@@ -33,6 +34,28 @@ void src_over_pixel(const std::uint8_t* f, std::uint8_t* b) noexcept {
   const Rgba8 r = composite(CompositeOperator::SrcOver, s, d);
   b[0] = r.r, b[1] = r.g, b[2] = r.b;
   if constexpr (BgBytes == 4) b[3] = r.a;
+}
+
+// One pixel onto a straight-alpha background, the general path's float
+// arithmetic exactly: codes to c/255, both sides pre-multiplied, src-over,
+// the result un-pre-multiplied and rounded back (float_to_code); a pixel
+// the composite leaves unchanged keeps its bytes, as the general path keeps
+// them.
+template <bool FgPre>
+void src_over_straight_pixel(const std::uint8_t* f, std::uint8_t* b) noexcept {
+  const auto value = [](std::uint8_t c) { return code_to_float(c, 8); };
+  const float fa = value(f[3]), ba = value(b[3]);
+  const RgbaF s = FgPre ? RgbaF{value(f[0]), value(f[1]), value(f[2]), fa}
+                        : RgbaF{premultiply(value(f[0]), fa), premultiply(value(f[1]), fa),
+                                premultiply(value(f[2]), fa), fa};
+  const RgbaF d{premultiply(value(b[0]), ba), premultiply(value(b[1]), ba),
+                premultiply(value(b[2]), ba), ba};
+  const RgbaF r = composite(CompositeOperator::SrcOver, s, d);
+  if (r.r == d.r && r.g == d.g && r.b == d.b && r.a == d.a) return;
+  b[0] = static_cast<std::uint8_t>(float_to_code(unpremultiply(r.r, r.a), 8));
+  b[1] = static_cast<std::uint8_t>(float_to_code(unpremultiply(r.g, r.a), 8));
+  b[2] = static_cast<std::uint8_t>(float_to_code(unpremultiply(r.b, r.a), 8));
+  b[3] = static_cast<std::uint8_t>(float_to_code(r.a, 8));
 }
 
 }  // namespace
@@ -97,6 +120,63 @@ void SrcOverRow(const std::byte* fg_bytes, std::byte* bg_bytes, std::size_t widt
   for (; x < width; ++x) src_over_pixel<FgPre, BgBytes>(fg + 4 * x, bg + BgBytes * x);
 }
 
+// Onto a straight-alpha background in float lanes, a pixel a lane: the
+// operations of src_over_straight_pixel in its order, so the same floats.
+template <bool FgPre>
+void SrcOverStraightRow(const std::byte* fg_bytes, std::byte* bg_bytes, std::size_t width) {
+  const auto* HWY_RESTRICT fg = reinterpret_cast<const std::uint8_t*>(fg_bytes);
+  auto* HWY_RESTRICT bg = reinterpret_cast<std::uint8_t*>(bg_bytes);
+  const hn::ScalableTag<float> df;
+  const hn::Rebind<std::int32_t, decltype(df)> di;
+  const hn::Rebind<std::uint8_t, decltype(df)> d8;
+  using VF = hn::Vec<decltype(df)>;
+  using V8 = hn::Vec<decltype(d8)>;
+  const std::size_t n = hn::Lanes(df);
+  const VF k255 = hn::Set(df, 255.0f), one = hn::Set(df, 1.0f), zero = hn::Zero(df),
+           half = hn::Set(df, 0.5f);
+  const auto value = [&](V8 c) { return hn::Div(hn::ConvertTo(df, hn::PromoteTo(di, c)), k255); };
+  // float_to_code(v, 8): v > 0 else 0, below 1 else 1, ⌊255·v + ½⌋.
+  const auto code = [&](VF v) {
+    const VF low = hn::IfThenElse(hn::Gt(v, zero), v, zero);
+    const VF x = hn::IfThenElse(hn::Lt(low, one), low, one);
+    return hn::ConvertTo(di, hn::Add(hn::Mul(x, k255), half));
+  };
+  std::size_t x = 0;
+  for (; x + n <= width; x += n) {
+    V8 r8, g8, b8, a8, dr8, dg8, db8, da8;
+    hn::LoadInterleaved4(d8, fg + 4 * x, r8, g8, b8, a8);
+    hn::LoadInterleaved4(d8, bg + 4 * x, dr8, dg8, db8, da8);
+    const VF fa = value(a8), ba = value(da8);
+    VF fr = value(r8), fgr = value(g8), fb = value(b8);
+    if constexpr (!FgPre) fr = hn::Mul(fr, fa), fgr = hn::Mul(fgr, fa), fb = hn::Mul(fb, fa);
+    const VF br = hn::Mul(value(dr8), ba), bgr = hn::Mul(value(dg8), ba),
+             bb = hn::Mul(value(db8), ba);
+    // composite(): a·1 + b·(1 − α_a), where a·1 is a itself.
+    const VF inverse = hn::Sub(one, fa);
+    const VF orr = hn::Add(fr, hn::Mul(br, inverse)), org = hn::Add(fgr, hn::Mul(bgr, inverse)),
+             orb = hn::Add(fb, hn::Mul(bb, inverse)), ora = hn::Add(fa, hn::Mul(ba, inverse));
+    const auto keep = hn::RebindMask(di, hn::And(hn::And(hn::Eq(orr, br), hn::Eq(org, bgr)),
+                                                 hn::And(hn::Eq(orb, bb), hn::Eq(ora, ba))));
+    // unpremultiply(): c/α where α > 0, else 0.
+    const auto covered = hn::Gt(ora, zero);
+    const auto straight = [&](VF c) { return hn::IfThenElseZero(covered, hn::Div(c, ora)); };
+    const auto out = [&](V8 old, VF v) {
+      return hn::DemoteTo(d8, hn::IfThenElse(keep, hn::PromoteTo(di, old), code(v)));
+    };
+    const V8 out_r = out(dr8, straight(orr)), out_g = out(dg8, straight(org)),
+             out_b = out(db8, straight(orb)), out_a = out(da8, ora);
+    hn::StoreInterleaved4(out_r, out_g, out_b, out_a, d8, bg + 4 * x);
+  }
+  for (; x < width; ++x) src_over_straight_pixel<FgPre>(fg + 4 * x, bg + 4 * x);
+}
+
+void SrcOverStraightOntoStraight(const std::byte* fg, std::byte* bg, std::size_t w) {
+  SrcOverStraightRow<false>(fg, bg, w);
+}
+void SrcOverPremultipliedOntoStraight(const std::byte* fg, std::byte* bg, std::size_t w) {
+  SrcOverStraightRow<true>(fg, bg, w);
+}
+
 void SrcOverStraightOntoPremultiplied(const std::byte* fg, std::byte* bg, std::size_t w) {
   SrcOverRow<false, 4>(fg, bg, w);
 }
@@ -121,6 +201,8 @@ HWY_EXPORT(SrcOverStraightOntoPremultiplied);
 HWY_EXPORT(SrcOverPremultipliedOntoPremultiplied);
 HWY_EXPORT(SrcOverStraightOntoOpaque);
 HWY_EXPORT(SrcOverPremultipliedOntoOpaque);
+HWY_EXPORT(SrcOverStraightOntoStraight);
+HWY_EXPORT(SrcOverPremultipliedOntoStraight);
 
 bool four_bytes(const PixelFormat& f) {
   using namespace formats;
@@ -150,15 +232,16 @@ std::optional<SrcOverPath> find_src_over_kernel(const PixelFormat& fg, const Pix
   if (!four_bytes(fg) || !(four_bytes(bg) || opaque)) return std::nullopt;
   // The same colour order: R at byte 0 on both sides, or B on both.
   if (fg.fields[0].channel != bg.fields[0].channel) return std::nullopt;
-  // A straight background composites in float (composite.hpp).
-  if (!opaque && bg.alpha != AlphaKind::Premultiplied) return std::nullopt;
   const bool pre = fg.alpha == AlphaKind::Premultiplied;
+  const bool straight = !opaque && bg.alpha != AlphaKind::Premultiplied;
   const std::size_t i = dispatch_index(target.bits);
   const SrcOverKernel kernel =
-      opaque ? (pre ? HWY_DISPATCH_TABLE(SrcOverPremultipliedOntoOpaque)[i]
-                    : HWY_DISPATCH_TABLE(SrcOverStraightOntoOpaque)[i])
-             : (pre ? HWY_DISPATCH_TABLE(SrcOverPremultipliedOntoPremultiplied)[i]
-                    : HWY_DISPATCH_TABLE(SrcOverStraightOntoPremultiplied)[i]);
+      opaque     ? (pre ? HWY_DISPATCH_TABLE(SrcOverPremultipliedOntoOpaque)[i]
+                        : HWY_DISPATCH_TABLE(SrcOverStraightOntoOpaque)[i])
+      : straight ? (pre ? HWY_DISPATCH_TABLE(SrcOverPremultipliedOntoStraight)[i]
+                        : HWY_DISPATCH_TABLE(SrcOverStraightOntoStraight)[i])
+                 : (pre ? HWY_DISPATCH_TABLE(SrcOverPremultipliedOntoPremultiplied)[i]
+                        : HWY_DISPATCH_TABLE(SrcOverStraightOntoPremultiplied)[i]);
   // Built with += (g++ 12 reports a false -Wrestrict in operator+ chains).
   std::string name = "src-over-";
   name += lower(fg.name);

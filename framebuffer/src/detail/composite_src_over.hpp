@@ -1,12 +1,12 @@
-// The row kernels behind composite()'s fast path: 8-bit src-over of a row of
+// The row kernels behind composite()'s fast path: src-over of a row of
 // RGBA8888 or BGRA8888 pixels, straight or pre-multiplied, onto a row of the
-// same channel order pre-multiplied (alpha the 4th byte) or opaque (RGB888,
-// BGR888). Written once with Highway for every SIMD target
-// (simd_targets.hpp); each writes the bytes of the general path's arithmetic
-// pixel by pixel — premultiply exactly, then src-over (tested on every
-// target the machine has). A straight-alpha background is not taken:
-// composite() works on it in float, because the division of an 8-bit
-// pre-multiplied result by its alpha would magnify the rounding.
+// same channel order — pre-multiplied or opaque (RGB888, BGR888) in 8-bit
+// arithmetic, straight-alpha in float lanes — written once with Highway for
+// every SIMD target (simd_targets.hpp). Each writes the bytes the general
+// path writes (tested on every target the machine has): onto pre-multiplied
+// and opaque rows its 8-bit rule (premultiply exactly, then src-over); onto
+// straight rows its float route, where the division of a pre-multiplied
+// result by its alpha would magnify 8-bit rounding.
 #pragma once
 
 #include <cstddef>

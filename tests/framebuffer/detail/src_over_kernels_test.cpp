@@ -59,7 +59,8 @@ TEST(SrcOverKernels, EveryTargetWritesTheGeneralPathsBytes) {
   const std::pair<PixelFormat, PixelFormat> pairs[] = {
       {RGBA8888_PRE, RGBA8888_PRE}, {RGBA8888, RGBA8888_PRE}, {BGRA8888_PRE, BGRA8888_PRE},
       {BGRA8888, BGRA8888_PRE},     {RGBA8888, RGB888},       {RGBA8888_PRE, RGB888},
-      {BGRA8888, BGR888},           {BGRA8888_PRE, BGR888}};
+      {BGRA8888, BGR888},           {BGRA8888_PRE, BGR888},   {RGBA8888, RGBA8888},
+      {RGBA8888_PRE, RGBA8888},     {BGRA8888, BGRA8888},     {BGRA8888_PRE, BGRA8888}};
   std::vector<std::size_t> widths;
   for (std::size_t w = 1; w <= 70; ++w) widths.push_back(w);
   widths.insert(widths.end(), {255, 256, 257});
