@@ -50,8 +50,8 @@ class PngIdatEncoder {
   // The compressed bytes finished since the last call, in stream order: one
   // span a segment (the first begins with the zlib header; the last, once
   // every row is in, ends with the Adler-32 trailer), valid until the next
-  // call of add_row() or output(), which use their buffers again. After the last row this waits for every task, so the
-  // stream is complete.
+  // call of add_row() or output(), which use their buffers again. After the last row this waits for
+  // every task, so the stream is complete.
   std::vector<std::span<const std::uint8_t>> output();
   // Whether zlib failed (out of memory): then output() is not a stream.
   bool failed() const noexcept { return failed_; }
