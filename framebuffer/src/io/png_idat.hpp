@@ -61,6 +61,7 @@ class PngIdatEncoder {
 
  private:
   struct Tasks;
+  void reuse_handed_out();
   std::unique_ptr<Segment> new_segment();
   void close_segment();
   void compress(Segment& s);
