@@ -3,7 +3,6 @@
 #include "colourconv/fb/io/image_stream.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -599,10 +598,7 @@ Result<WriteReport> dither_stream(ImageReader& in, const DitherTarget& target,
   stored_strip->set_space(out.stored().space);
   if (out.stored().palette) stored_strip->set_palette(*out.stored().palette);
 
-  // A failed write, set by the sink's consumer and read by the source's
-  // provider, which may run on other threads.
   std::optional<Error> failure;
-  std::atomic<bool> write_failed{false};
   std::size_t strip_begin = 0, read_end = 0, gathered_from = 0, gathered = 0;
   const auto flush = [&]() -> Result<bool> {
     if (gathered == 0) return true;
@@ -623,8 +619,7 @@ Result<WriteReport> dither_stream(ImageReader& in, const DitherTarget& target,
                                                              options.luma, options.luma_domain);
   if (!source) return source.error();
   source->stream_rows(h, [&](std::size_t y) -> Result<const std::byte*> {
-    if (write_failed.load(std::memory_order_acquire))
-      return Error{"dithering stopped: a row could not be written"};
+    if (failure) return *failure;
     if (y >= read_end) {
       const std::size_t n = std::min(strip, h - read_end);
       Result<ImageView> rows = in_strip->view().crop(0, 0, w, n);
@@ -641,22 +636,18 @@ Result<WriteReport> dither_stream(ImageReader& in, const DitherTarget& target,
     if (failure) return;
     std::memcpy(done_strip->view().row(gathered++), bytes, row_bytes);
     if (gathered == strip)
-      if (Result<bool> ok = flush(); !ok) {
-        failure = ok.error();
-        write_failed.store(true, std::memory_order_release);
-      }
+      if (Result<bool> ok = flush(); !ok) failure = ok.error();
   });
   // Rows are asked for, and handed on, in order, on the calling thread:
   // what runs alongside is the file's own work (the PNG encoder compresses
-  // on the workers). The wavefront takes a streamed source and sink too, in
-  // row order, but there the reading and writing of a strip hold up every
-  // worker: on two cores a 2048² Floyd–Steinberg to 16 colours, PNG to PNG,
-  // took 0.38 s with it against 0.31 s without.
+  // on the workers). A wavefront that took the streamed rows in turn was
+  // slower, the reading and writing of a strip holding up every worker: on
+  // two cores a 2048² Floyd–Steinberg to 16 colours, PNG to PNG, took 0.38 s
+  // with it against 0.31 s without.
   DitherOptions in_order = options;
   in_order.threads = 1;
-  const Result<bool> ran = run_engine(*p, *source, sink, in_order);
-  if (failure) return *failure;  // a write that failed stopped the rows after it
-  if (!ran) return ran.error();
+  if (Result<bool> ran = run_engine(*p, *source, sink, in_order); !ran) return ran.error();
+  if (failure) return *failure;
   if (Result<bool> ok = flush(); !ok) return ok.error();
   Result<WriteReport> report = out.finish();
   if (!report) return report.error();

@@ -223,8 +223,7 @@ Result<bool> run_serial(RowSource& source, RowSink& sink, const Q& q, std::size_
 //
 // Rows are claimed in order from a counter, so a row only ever waits for
 // rows claimed earlier by a running worker: any number of workers, and any
-// number of them scheduled at once, finishes. A streamed source or sink is
-// used in row order, one row at a time (turns). A row that fails stops the
+// number of them scheduled at once, finishes. A row that fails stops the
 // rows below it; the rows above finish, so the error reported is the first
 // failing row's, as in one pass.
 template <class Q>
@@ -243,8 +242,7 @@ class Wavefront {
         ring_(workers + kMaxDiffusionRows + 1),
         row_length_(w_ * Q::kChannels + 2 * kMaxDiffusionReach * Q::kChannels),
         storage_(ring_ * row_length_, 0.0f),
-        progress_(ring_),
-        in_turns_(source.streams() || sink.streams()) {}
+        progress_(ring_) {}
 
   Result<bool> run() {
     run_strips(workers_, workers_, [&](std::size_t begin, std::size_t end) {
@@ -269,8 +267,8 @@ class Wavefront {
   }
   // Waits until `value` reaches `target`; false when row y is given up
   // (a row above it failed).
-  template <class T>
-  bool wait_for(const std::atomic<T>& value, T target, std::size_t y) const {
+  bool wait_for(const std::atomic<std::uint64_t>& value, std::uint64_t target,
+                std::size_t y) const {
     for (unsigned spin = 0;; ++spin) {
       if (value.load(std::memory_order_acquire) >= target) return true;
       if (failed_row_.load(std::memory_order_acquire) < y) return false;
@@ -292,9 +290,7 @@ class Wavefront {
     for (;;) {
       const std::size_t y = next_row_.fetch_add(1, std::memory_order_relaxed);
       if (y >= h_ || failed_row_.load(std::memory_order_acquire) < y) return;
-      if (in_turns_ && !wait_for(read_turn_, y, y)) return;
       Result<bool> read = source.read(y, b.wanted.data(), b.alpha_or_null());
-      if (in_turns_) read_turn_.store(y + 1, std::memory_order_release);
       if (!read) return fail(y, read.error());
       float* err[] = {error_row(y), error_row(y + 1), error_row(y + 2)};
       Carry carry;
@@ -307,9 +303,7 @@ class Wavefront {
              static_cast<int>(x0), static_cast<int>(x1), carry);
         progress_[y % ring_].store(mark(y, x1), std::memory_order_release);
       }
-      if (in_turns_ && !wait_for(write_turn_, y, y)) return;
       write_row(sink, y, b);
-      if (in_turns_) write_turn_.store(y + 1, std::memory_order_release);
     }
   }
 
@@ -322,8 +316,7 @@ class Wavefront {
   std::size_t w_, h_, ring_, row_length_;
   std::vector<float> storage_;
   std::vector<std::atomic<std::uint64_t>> progress_;
-  bool in_turns_;
-  std::atomic<std::size_t> next_row_{0}, read_turn_{0}, write_turn_{0};
+  std::atomic<std::size_t> next_row_{0};
   std::atomic<std::size_t> failed_row_{kNone};
   std::mutex failure_mutex_;
   std::optional<Error> failure_;
@@ -335,8 +328,11 @@ Result<bool> run(RowSource& source, RowSink& sink, const Q& q, DiffusionKernelId
   const std::size_t k = static_cast<std::size_t>(id);
   const float scale = amount / static_cast<float>(diffusion_kernel(id).divisor);
   const std::size_t h = source.height();
+  // Serpentine rows need all of the row above; a streamed source or sink
+  // holds one row and is used in row order.
+  const bool one_pass = serpentine || source.streams() || sink.streams();
   const unsigned workers =
-      serpentine ? 1u : static_cast<unsigned>(std::min<std::size_t>(resolve_threads(threads), h));
+      one_pass ? 1u : static_cast<unsigned>(std::min<std::size_t>(resolve_threads(threads), h));
   if (workers <= 1) return run_serial(source, sink, q, k, serpentine, scale);
   constexpr auto kernels = std::make_index_sequence<kDiffusionKernels.size()>{};
   static constexpr auto forward = row_functions<Q, +1>(kernels);

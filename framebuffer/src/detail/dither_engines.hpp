@@ -61,8 +61,8 @@ class ThresholdRows {
 
 // In raster order rows run as a wavefront on `threads` workers (strips.hpp;
 // the bytes are the same for every count), each with its own copy of
-// `source` and `sink`, a streamed one used in row order; serpentine order
-// runs on the calling thread.
+// `source` and `sink`; serpentine order, and a streamed source or sink, run
+// on the calling thread.
 Result<bool> run_error_diffusion(RowSource& source, RowSink& sink, const EnginePlan& plan,
                                  DiffusionKernelId kernel, bool serpentine, float amount,
                                  unsigned threads);
