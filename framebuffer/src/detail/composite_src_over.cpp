@@ -213,12 +213,6 @@ bool opaque_three_bytes(const PixelFormat& f) {
   return f == formats::RGB888 || f == formats::BGR888;
 }
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-  return out;
-}
-
 }  // namespace
 
 std::optional<SrcOverPath> find_src_over_kernel(const PixelFormat& fg, const PixelFormat& bg,
@@ -242,16 +236,9 @@ std::optional<SrcOverPath> find_src_over_kernel(const PixelFormat& fg, const Pix
                         : HWY_DISPATCH_TABLE(SrcOverStraightOntoStraight)[i])
                  : (pre ? HWY_DISPATCH_TABLE(SrcOverPremultipliedOntoPremultiplied)[i]
                         : HWY_DISPATCH_TABLE(SrcOverStraightOntoPremultiplied)[i]);
-  // Built with += (g++ 12 reports a false -Wrestrict in operator+ chains).
-  std::string name = "src-over-";
-  name += lower(fg.name);
-  if (bg != fg) {
-    name += '-';
-    name += lower(bg.name);
-  }
-  name += '/';
-  name += target.name;
-  return SrcOverPath{name, kernel};
+  return SrcOverPath{bg == fg ? kernel_name({"src-over", fg.name}, target)
+                              : kernel_name({"src-over", fg.name, bg.name}, target),
+                     kernel};
 }
 
 }  // namespace colourconv::fb::detail

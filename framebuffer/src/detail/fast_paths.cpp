@@ -236,12 +236,6 @@ bool all_8bit_bytes(const PixelFormat& f) {
   return true;
 }
 
-std::string lower_name(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-  return out;
-}
-
 }  // namespace
 }  // namespace colourconv::fb::detail
 
@@ -323,8 +317,7 @@ std::optional<FastPath> find_fast_path(const PixelFormat& src, const PixelFormat
   } else {
     return std::nullopt;
   }
-  return FastPath{lower_name(src.name) + "-" + lower_name(dst.name) + "/" + target.name, kernel,
-                  params};
+  return FastPath{kernel_name({src.name, dst.name}, target), kernel, params};
 }
 
 }  // namespace colourconv::fb::detail

@@ -9,7 +9,7 @@ namespace colourconv::fb::detail {
 
 namespace {
 
-std::string lower(const char* s) {
+std::string lower(std::string_view s) {
   std::string out(s);
   for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return out;
@@ -52,6 +52,18 @@ std::size_t dispatch_index(std::int64_t target) noexcept {
   const auto shifted = static_cast<std::uint64_t>(HWY_CHOSEN_TARGET_SHIFT(target));
   if (shifted == 0) return HWY_MAX_DYNAMIC_TARGETS + 1;
   return hwy::Num0BitsBelowLS1Bit_Nonzero64(shifted);
+}
+
+std::string kernel_name(std::initializer_list<std::string_view> parts, const SimdTarget& target) {
+  // Built with += (g++ 12 reports a false -Wrestrict in operator+ chains).
+  std::string name;
+  for (const std::string_view part : parts) {
+    if (!name.empty()) name += '-';
+    name += lower(part);
+  }
+  name += '/';
+  name += target.name;
+  return name;
 }
 
 }  // namespace colourconv::fb::detail

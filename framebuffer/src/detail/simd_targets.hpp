@@ -11,7 +11,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "colourconv/fb/pipeline.hpp"
@@ -34,5 +36,9 @@ SimdTarget simd_target_for(SimdLevel level);
 
 // The entry of `target` in a HWY_EXPORT table of any kernel file.
 std::size_t dispatch_index(std::int64_t target) noexcept;
+
+// A fast path's name, as reports give it: `parts` in lower case joined by
+// '-', then '/' and the target's name — "rgb888-bgr888/avx3".
+std::string kernel_name(std::initializer_list<std::string_view> parts, const SimdTarget& target);
 
 }  // namespace colourconv::fb::detail
