@@ -12,14 +12,6 @@
 namespace colourconv {
 namespace {
 
-constexpr int kEncodeTableSize = 65536;
-// Linear values below 1/64 use a table 64 times finer (steps of
-// 1/(64·65535) in linear light): at its first step a 1/2.4 power rises by
-// 0.44 of a code, and above 1/64 every transfer function here moves by well
-// under a code per step of the main table.
-constexpr float kDarkEnd = 1.0f / 64;
-constexpr float kDarkScale = float(kEncodeTableSize - 1) * 64;
-
 template <typename T>
 T quantise(double v, double max) noexcept {
   if (!(v > 0)) return 0;  // also NaN
@@ -387,16 +379,22 @@ Result<Transform> Transform::make(const ColourSpace& from, const ColourSpace& to
     t.encode_ = t.to_rgb_ ? to.rgb.transfer : TransferFunction();
     t.decode8_ = decode_table(t.decode_, 256);
     t.decode16_ = decode_table(t.decode_, 65536);
-    auto enc = std::make_shared<std::vector<std::uint8_t>>(kEncodeTableSize);
-    for (int i = 0; i < kEncodeTableSize; ++i)
-      (*enc)[static_cast<std::size_t>(i)] =
-          quantise<std::uint8_t>(t.encode_.encode(i / double(kEncodeTableSize - 1)), 255);
-    t.encode8_ = enc;
-    auto dark = std::make_shared<std::vector<std::uint8_t>>(kEncodeTableSize + 1);
-    for (int i = 0; i <= kEncodeTableSize; ++i)
-      (*dark)[static_cast<std::size_t>(i)] =
-          quantise<std::uint8_t>(t.encode_.encode(i / double(kDarkScale)), 255);
-    t.encode8_dark_ = dark;
+    if (t.to_rgb_) {
+      // The error bound of transform.hpp, row by row; the thresholds are
+      // built for the largest noise any pixel can have.
+      const float largest_sample = *std::max_element(t.decode8_->begin(), t.decode8_->end());
+      double noise = 0;
+      for (int i = 0; i < 3; ++i) {
+        double row = 0;
+        for (int j = 0; j < 3; ++j) {
+          t.noise_[3 * i + j] = std::fabs(t.matrix_[3 * i + j]) * 0x1p-20f;
+          row += t.noise_[3 * i + j];
+        }
+        noise = std::max(noise, row * largest_sample);
+      }
+      if (std::optional<CodeThresholds> c = CodeThresholds::make(t.encode_, noise * 1.01))
+        t.thresholds8_ = std::make_shared<const CodeThresholds>(std::move(*c));
+    }
   }
   return t;
 }
@@ -460,27 +458,31 @@ void Transform::apply(std::span<const std::uint8_t> in,
   if (device_) return apply_device(in, out, 255, 255);
   const std::size_t nin = conversion_.from().channels(), nout = conversion_.to().channels();
   const std::size_t pixels = std::min(in.size() / nin, out.size() / nout);
-  if (compiled_ && to_rgb_) {
+  if (thresholds8_) {
     const float* d = decode8_->data();
-    const std::uint8_t* e = encode8_->data();
-    const std::uint8_t* dark = encode8_dark_->data();
     const float* m = matrix_;
+    const float* n = noise_;
+    const CodeThresholds& thresholds = *thresholds8_;
     for (std::size_t p = 0; p < pixels; ++p) {
       const float r = d[in[3 * p]], g = d[in[3 * p + 1]], b = d[in[3 * p + 2]];
+      bool near = false;
       for (int i = 0; i < 3; ++i) {
         const float v = (m[3 * i] * r + m[3 * i + 1] * g) + m[3 * i + 2] * b;
-        // Below kDarkEnd a step of the main table can span more than one
-        // code (a pure power has an infinite slope at 0): a second table,
-        // 64 times finer, covers the dark end.
-        const std::size_t o = 3 * p + static_cast<std::size_t>(i);
-        const float c = std::clamp(v, 0.0f, 1.0f);
-        out[o] = c < kDarkEnd ? dark[static_cast<int>(c * kDarkScale + 0.5f)]
-                              : e[static_cast<int>(c * float(kEncodeTableSize - 1) + 0.5f)];
+        const float noise = (n[3 * i] * r + n[3 * i + 1] * g) + n[3 * i + 2] * b;
+        const CodeThresholds::Decision c = thresholds.decide(std::clamp(v, 0.0f, 1.0f), noise);
+        out[3 * p + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(c.code);
+        near |= c.near;
       }
+      if (near) apply_exactly(&in[3 * p], &out[3 * p]);
     }
     return;
   }
   per_pixel(conversion_, in, out, pixels, 255.0, 255);
+}
+
+void Transform::apply_exactly(const std::uint8_t* in, std::uint8_t* out) const noexcept {
+  per_pixel(conversion_, std::span<const std::uint8_t>(in, 3), std::span<std::uint8_t>(out, 3), 1,
+            255.0, 255);
 }
 
 void Transform::apply(std::span<const std::uint16_t> in,

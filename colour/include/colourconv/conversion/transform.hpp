@@ -4,10 +4,18 @@
 //
 // The plan folds every matrix of the path into one (linear RGB → linear RGB,
 // or → XYZ), tabulates the decoding transfer function for 8- and 16-bit
-// input (256 and 65 536 entries) and the encoding one for 8-bit output (a
-// 65 536-entry table indexed by the linear value, and one 64 times finer for
-// the darkest 1/64, where a pure power's slope is too steep for the first),
-// and works in float between.
+// input (256 and 65 536 entries), and works in float between. 8-bit RGB →
+// 8-bit RGB is correctly rounded: each output code is decided from the float
+// value by the encoding's thresholds in linear light (code_thresholds.hpp)
+// with a bound on the float's error, and the rare sample that lies within
+// that bound of a threshold (about 2 in 10⁴ pixels) is computed again by the
+// double-precision Conversion. The bound: the decoded samples and the folded
+// matrix are float roundings of the double values (2⁻²⁴ relative each), the
+// three products and two sums add a rounding each, and the fixed-point
+// threshold is within 3·2⁻²⁴ of T; all are relative to
+// S = |m₀|x₀ + |m₁|x₁ + |m₂|x₂ (a row of the matrix against the decoded
+// pixel), so that |v − V| + |T' − T| ≤ 8·2⁻²⁴·S, and the kernel asks the
+// double path within 2⁻²⁰·S, twice that.
 //
 // CMY and CMYK (models/cmyk.hpp) are compiled too: RGB (any space) → CMY or
 // CMYK, CMY or CMYK → RGB, and CMY/CMYK → CMY/CMYK. They are over the
@@ -40,8 +48,8 @@
 // pixel, so every pair of spaces works.
 //
 // Agreement with the double path (Conversion), tested:
-//   uint8 → uint8   within 1 code of round(255·v) (the 16-bit index of the
-//                   encoding table moves a value by ≤ 1/65535 in linear light);
+//   uint8 → uint8   RGB → RGB exactly round(255·v) (every 8-bit input is
+//                   tested for sRGB ↔ Adobe RGB, Display P3 and Rec.2020);
 //                   CMY/CMYK over the same space: the nearest code but within
 //                   float rounding of a tie (the model has exact ties)
 //   uint16 → uint16 within 1 code of round(65535·v)
@@ -64,6 +72,7 @@
 #include <span>
 #include <vector>
 
+#include "colourconv/conversion/code_thresholds.hpp"
 #include "colourconv/conversion/colour_space.hpp"
 
 namespace colourconv {
@@ -91,6 +100,25 @@ class Transform {
   float decode_sample(float v) const noexcept { return static_cast<float>(decode_.decode(v)); }
   void apply_decoded(std::span<const float> linear, std::span<float> out) const noexcept;
 
+  // What apply(uint8 → uint8) computes for RGB → RGB, for vector kernels
+  // that reproduce it: per pixel x = decode[code], v = matrix·x and
+  // noise = noise·x (rows of three, the sums left to right), each v clamped to
+  // 0–1 and decided by thresholds->decide(v, noise); where any of the three
+  // is near, apply_exactly() gives the pixel. `thresholds` is null for other
+  // pairs. The pointers are into this Transform.
+  struct EightBitPlan {
+    const float* decode = nullptr;
+    const float* matrix = nullptr;
+    const float* noise = nullptr;
+    const CodeThresholds* thresholds = nullptr;
+  };
+  EightBitPlan eight_bit_plan() const noexcept {
+    if (!thresholds8_) return {};
+    return {decode8_->data(), matrix_, noise_, thresholds8_.get()};
+  }
+  // One 8-bit RGB pixel by the double path, round(255·v).
+  void apply_exactly(const std::uint8_t* in, std::uint8_t* out) const noexcept;
+
   const Conversion& conversion() const noexcept { return conversion_; }
   // Whether the folded matrix path or the CMY/CMYK formulas serve this
   // pair (else per-pixel double).
@@ -110,9 +138,8 @@ class Transform {
   float matrix_[9] = {};
   TransferFunction decode_, encode_;
   std::shared_ptr<const std::vector<float>> decode8_, decode16_;  // code → linear
-  std::shared_ptr<const std::vector<std::uint8_t>> encode8_;      // linear·65535 → code
-  std::shared_ptr<const std::vector<std::uint8_t>>
-      encode8_dark_;  // linear·64·65535 → code, below 1/64
+  float noise_[9] = {};  // |matrix|·2⁻²⁰: the rows of the float error bound
+  std::shared_ptr<const CodeThresholds> thresholds8_;  // RGB → RGB only
 
   // The CMY/CMYK path: block by block, samples → RGB → samples.
   template <typename In, typename Out>
