@@ -11,6 +11,7 @@
 #include "detail/format_table.hpp"
 #include "detail/pixel_codec.hpp"
 #include "detail/strips.hpp"
+#include "detail/transform_kernels.hpp"
 
 namespace colourconv::fb {
 
@@ -18,7 +19,7 @@ namespace {
 
 constexpr int kR = 0, kG = 1, kB = 2, kA = 3;
 
-enum class Route : std::uint8_t { Fast, Indices, Integer, IndicesBy8BitCodes, Float };
+enum class Route : std::uint8_t { Fast, Indices, Integer, IndicesBy8BitCodes, Transform8, Float };
 
 enum class OpKind : std::uint8_t { Unpremultiply, Transform, Luma, Premultiply };
 
@@ -104,6 +105,8 @@ struct Pipeline::Plan {
   std::optional<NearestColour> nearest;
   // Route::IndicesBy8BitCodes: the plan of the source to RGB888.
   std::shared_ptr<const Plan> to_rgb888;
+  // Route::Transform8: 8-bit RGB to 8-bit RGB through `transform` alone.
+  detail::Transform8Path transform8;
 
   // One row of `width` pixels; the x of an index beyond the source's
   // palette, or kAllIndicesValid.
@@ -253,6 +256,15 @@ Result<Pipeline> Pipeline::make(const ImageDescription& src, const ImageDescript
       if (!t) return t.error();
       plan->transform = std::move(*t);
       tabulate_decoding(*plan);
+      // Nothing but the transform between 8-bit RGB pixels: its correctly
+      // rounded 8-bit kernel.
+      if (options.fast_paths && plan->ops.size() == 1 && !df.is_indexed())
+        if (std::optional<detail::Transform8Path> k = detail::find_transform8_path(
+                sf, df, *plan->transform, detail::simd_target_for(options.simd))) {
+          plan->route = Route::Transform8;
+          plan->transform8 = std::move(*k);
+          plan->path = plan->transform8.name;
+        }
     } else if (op == OpKind::Luma) {
       plan->luma_weights = luma_weights(dst.space, options.luma);
       plan->linear_luma = options.luma_domain == Domain::Linear;
@@ -367,6 +379,9 @@ std::size_t Pipeline::Plan::row(const std::byte* in, std::byte* out, std::size_t
       pack->pack_indices(dst.format, s.indices.data(), w, out);
       return detail::kAllIndicesValid;
     }
+    case Route::Transform8:
+      transform8.kernel(*transform, in, out, w, transform8.params);
+      return detail::kAllIndicesValid;
     case Route::Float:
       return float_row(in, out, w, s);
   }
@@ -502,6 +517,9 @@ std::vector<std::string> Pipeline::ops() const {
     case Route::IndicesBy8BitCodes:
       out.emplace_back("to-rgb888");
       out.emplace_back("nearest8");
+      break;
+    case Route::Transform8:
+      out.push_back("kernel:" + p.transform8.name);
       break;
     case Route::Float:
       for (OpKind op : p.ops) {

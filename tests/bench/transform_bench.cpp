@@ -11,9 +11,12 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "colourconv/conversion/transform.hpp"
+#include "colourconv/fb/convert.hpp"
 
 namespace {
 
@@ -153,37 +156,90 @@ void BM_OCIO_sRGB_float_to_XYZ(benchmark::State& state) {
 }
 BENCHMARK(BM_OCIO_sRGB_float_to_XYZ)->Unit(benchmark::kMillisecond);
 
-// --- 8-bit sRGB → 8-bit Adobe RGB -----------------------------------------------
+// --- 8-bit RGB → 8-bit RGB, 4096² images -----------------------------------------
+//
+// convert() on RGB888 images on one thread, at the best SIMD target and at
+// Highway's fallback, beside lcms2's cmsDoTransform of the same pixels with
+// default flags (its 8-bit matrix-shaper optimisation) between profiles built
+// from the same primaries and curves.
 
-void BM_colourconv_sRGB8_to_AdobeRGB8(benchmark::State& state) {
-  const Transform t = transform("srgb", "adobe-rgb");
-  const std::vector<std::uint8_t> in = random_bytes(3 * kPixels);
-  std::vector<std::uint8_t> out(3 * kPixels);
+constexpr std::size_t kSide = 4096;
+
+void convert_8bit(benchmark::State& state, const char* from, const char* to,
+                  fb::SimdLevel level) {
+  fb::Image src = *fb::Image::make(kSide, kSide, fb::formats::RGB888);
+  std::mt19937 random(7);
+  for (auto& b : src.bytes()) b = static_cast<std::byte>(random());
+  src.set_space(*rgb_space_by_name(from));
+  fb::Image dst = *fb::Image::make(kSide, kSide, fb::formats::RGB888);
+  dst.set_space(*rgb_space_by_name(to));
+  fb::ConvertOptions options;
+  options.simd = level;
+  options.threads = 1;
   for (auto _ : state) {
-    t.apply(std::span<const std::uint8_t>(in), std::span<std::uint8_t>(out));
-    benchmark::DoNotOptimize(out.data());
+    benchmark::DoNotOptimize(fb::convert(std::as_const(src).view(), dst.view(), options));
+    benchmark::ClobberMemory();
   }
-  pixels_per_second(state);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kSide * kSide));
 }
-BENCHMARK(BM_colourconv_sRGB8_to_AdobeRGB8)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(convert_8bit, sRGB_to_AdobeRGB, "srgb", "adobe-rgb", fb::SimdLevel::Best)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(convert_8bit, sRGB_to_AdobeRGB_scalar, "srgb", "adobe-rgb",
+                  fb::SimdLevel::Scalar)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(convert_8bit, sRGB_to_DisplayP3, "srgb", "display-p3", fb::SimdLevel::Best)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(convert_8bit, sRGB_to_DisplayP3_scalar, "srgb", "display-p3",
+                  fb::SimdLevel::Scalar)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(convert_8bit, sRGB_to_Rec2020, "srgb", "rec2020", fb::SimdLevel::Best)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(convert_8bit, sRGB_to_Rec2020_scalar, "srgb", "rec2020", fb::SimdLevel::Scalar)
+    ->Unit(benchmark::kMillisecond);
 
-void BM_lcms2_sRGB8_to_AdobeRGB8(benchmark::State& state) {
+cmsHPROFILE rgb_profile(const cmsCIExyYTRIPLE& primaries, cmsToneCurve* curve) {
+  cmsCIExyY white{0.3127, 0.3290, 1};
+  cmsToneCurve* curves[3] = {curve, curve, curve};
+  cmsHPROFILE p = cmsCreateRGBProfile(&white, &primaries, curves);
+  cmsFreeToneCurve(curve);
+  return p;
+}
+
+// IEC 61966-2-1's curve as lcms2's parametric type 4, the parameters
+// cmsCreate_sRGBProfile uses.
+cmsToneCurve* srgb_curve() {
+  const cmsFloat64Number p[5] = {2.4, 1 / 1.055, 0.055 / 1.055, 1 / 12.92, 0.04045};
+  return cmsBuildParametricToneCurve(nullptr, 4, p);
+}
+
+cmsHPROFILE profile_named(const std::string& name) {
+  if (name == "adobe-rgb") return adobe_rgb_profile();
+  if (name == "display-p3")
+    return rgb_profile({{0.680, 0.320, 1}, {0.265, 0.690, 1}, {0.150, 0.060, 1}}, srgb_curve());
+  // rec2020: BT.1886 with a zero black, a pure 2.4 power.
+  return rgb_profile({{0.708, 0.292, 1}, {0.170, 0.797, 1}, {0.131, 0.046, 1}},
+                     cmsBuildGamma(nullptr, 2.4));
+}
+
+void lcms2_8bit(benchmark::State& state, const char* to) {
   cmsHPROFILE srgb = cmsCreate_sRGBProfile();
-  cmsHPROFILE adobe = adobe_rgb_profile();
+  cmsHPROFILE target = profile_named(to);
   cmsHTRANSFORM x =
-      cmsCreateTransform(srgb, TYPE_RGB_8, adobe, TYPE_RGB_8, INTENT_RELATIVE_COLORIMETRIC, 0);
-  const std::vector<std::uint8_t> in = random_bytes(3 * kPixels);
-  std::vector<std::uint8_t> out(3 * kPixels);
+      cmsCreateTransform(srgb, TYPE_RGB_8, target, TYPE_RGB_8, INTENT_RELATIVE_COLORIMETRIC, 0);
+  const std::vector<std::uint8_t> in = random_bytes(3 * kSide * kSide);
+  std::vector<std::uint8_t> out(3 * kSide * kSide);
   for (auto _ : state) {
-    cmsDoTransform(x, in.data(), out.data(), static_cast<cmsUInt32Number>(kPixels));
+    cmsDoTransform(x, in.data(), out.data(), static_cast<cmsUInt32Number>(kSide * kSide));
     benchmark::DoNotOptimize(out.data());
   }
   cmsDeleteTransform(x);
-  cmsCloseProfile(adobe);
+  cmsCloseProfile(target);
   cmsCloseProfile(srgb);
-  pixels_per_second(state);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kSide * kSide));
 }
-BENCHMARK(BM_lcms2_sRGB8_to_AdobeRGB8)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(lcms2_8bit, sRGB_to_AdobeRGB, "adobe-rgb")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(lcms2_8bit, sRGB_to_DisplayP3, "display-p3")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(lcms2_8bit, sRGB_to_Rec2020, "rec2020")->Unit(benchmark::kMillisecond);
 
 // --- RGB → CMYK ----------------------------------------------------------------
 
