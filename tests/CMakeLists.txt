@@ -30,6 +30,15 @@ target_link_libraries(framebuffer_tests PRIVATE colourconv::framebuffer GTest::g
 target_compile_definitions(framebuffer_tests PRIVATE COLOURCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(framebuffer_tests DISCOVERY_TIMEOUT 60)
 
+# Exhaustive checks over every 8-bit colour (label `slow`; `ctest -L slow`
+# runs them alone, `-LE slow` leaves them out, CI runs them).
+file(GLOB EXHAUSTIVE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exhaustive/*_test.cpp)
+add_executable(exhaustive_tests ${EXHAUSTIVE_TESTS})
+target_include_directories(exhaustive_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                    ${PROJECT_SOURCE_DIR}/framebuffer/src)
+target_link_libraries(exhaustive_tests PRIVATE colourconv::framebuffer GTest::gtest_main)
+gtest_discover_tests(exhaustive_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 1800)
+
 # The command line, run as a user runs it: each case executes the built
 # colourconv and checks its stdout, stderr and exit status.
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)

@@ -156,6 +156,49 @@ void BM_OCIO_sRGB_float_to_XYZ(benchmark::State& state) {
 }
 BENCHMARK(BM_OCIO_sRGB_float_to_XYZ)->Unit(benchmark::kMillisecond);
 
+// --- float linear RGB → XYZ, the matrix alone --------------------------------------
+
+void BM_colourconv_linear_float_to_XYZ(benchmark::State& state) {
+  const Transform t = transform("srgb-linear", "xyz");
+  const std::vector<float> in = random_floats(3 * kPixels);
+  std::vector<float> out(3 * kPixels);
+  for (auto _ : state) {
+    t.apply(std::span<const float>(in), std::span<float>(out));
+    benchmark::DoNotOptimize(out.data());
+  }
+  pixels_per_second(state);
+}
+BENCHMARK(BM_colourconv_linear_float_to_XYZ)->Unit(benchmark::kMillisecond);
+
+// OpenColorIO's MatrixTransform with the same matrix (the Transform's own,
+// so that both do the same arithmetic).
+void BM_OCIO_matrix_float_to_XYZ(benchmark::State& state) {
+  const Conversion c =
+      Conversion::make(*colour_space_by_name("srgb-linear"), *colour_space_by_name("xyz")).value();
+  double m44[16] = {};
+  const Matrix3 m =
+      RGB_to_XYZ_matrix(c.from().rgb, ConversionOptions{}.white, ConversionOptions{}.adaptation);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m44[4 * i + j] = m[i][j];
+  m44[15] = 1;
+  OCIO::MatrixTransformRcPtr matrix = OCIO::MatrixTransform::Create();
+  matrix->setMatrix(m44);
+  OCIO::ConstCPUProcessorRcPtr cpu =
+      OCIO::Config::CreateRaw()->getProcessor(matrix)->getDefaultCPUProcessor();
+  const std::vector<float> in = random_floats(3 * kPixels);
+  std::vector<float> out(in);
+  for (auto _ : state) {
+    state.PauseTiming();
+    out = in;  // OCIO works in place
+    state.ResumeTiming();
+    OCIO::PackedImageDesc image(out.data(), static_cast<long>(kPixels), 1, 3);
+    cpu->apply(image);
+    benchmark::DoNotOptimize(out.data());
+  }
+  pixels_per_second(state);
+}
+BENCHMARK(BM_OCIO_matrix_float_to_XYZ)->Unit(benchmark::kMillisecond);
+
 // --- 8-bit RGB → 8-bit RGB, 4096² images -----------------------------------------
 //
 // convert() on RGB888 images on one thread, at the best SIMD target and at
@@ -165,8 +208,7 @@ BENCHMARK(BM_OCIO_sRGB_float_to_XYZ)->Unit(benchmark::kMillisecond);
 
 constexpr std::size_t kSide = 4096;
 
-void convert_8bit(benchmark::State& state, const char* from, const char* to,
-                  fb::SimdLevel level) {
+void convert_8bit(benchmark::State& state, const char* from, const char* to, fb::SimdLevel level) {
   fb::Image src = *fb::Image::make(kSide, kSide, fb::formats::RGB888);
   std::mt19937 random(7);
   for (auto& b : src.bytes()) b = static_cast<std::byte>(random());
@@ -184,8 +226,7 @@ void convert_8bit(benchmark::State& state, const char* from, const char* to,
 }
 BENCHMARK_CAPTURE(convert_8bit, sRGB_to_AdobeRGB, "srgb", "adobe-rgb", fb::SimdLevel::Best)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(convert_8bit, sRGB_to_AdobeRGB_scalar, "srgb", "adobe-rgb",
-                  fb::SimdLevel::Scalar)
+BENCHMARK_CAPTURE(convert_8bit, sRGB_to_AdobeRGB_scalar, "srgb", "adobe-rgb", fb::SimdLevel::Scalar)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(convert_8bit, sRGB_to_DisplayP3, "srgb", "display-p3", fb::SimdLevel::Best)
     ->Unit(benchmark::kMillisecond);
@@ -238,6 +279,45 @@ void lcms2_8bit(benchmark::State& state, const char* to) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kSide * kSide));
 }
 BENCHMARK_CAPTURE(lcms2_8bit, sRGB_to_AdobeRGB, "adobe-rgb")->Unit(benchmark::kMillisecond);
+
+// 16-bit sRGB → 16-bit Adobe RGB, RGB161616 images, beside lcms2's TYPE_RGB_16.
+void convert_16bit(benchmark::State& state, fb::SimdLevel level) {
+  fb::Image src = *fb::Image::make(kSide, kSide, fb::formats::RGB161616);
+  std::mt19937 random(7);
+  for (auto& b : src.bytes()) b = static_cast<std::byte>(random());
+  fb::Image dst = *fb::Image::make(kSide, kSide, fb::formats::RGB161616);
+  dst.set_space(*rgb_space_by_name("adobe-rgb"));
+  fb::ConvertOptions options;
+  options.simd = level;
+  options.threads = 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(fb::convert(std::as_const(src).view(), dst.view(), options));
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kSide * kSide));
+}
+BENCHMARK_CAPTURE(convert_16bit, sRGB_to_AdobeRGB, fb::SimdLevel::Best)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(convert_16bit, sRGB_to_AdobeRGB_scalar, fb::SimdLevel::Scalar)
+    ->Unit(benchmark::kMillisecond);
+
+void BM_lcms2_16bit_sRGB_to_AdobeRGB(benchmark::State& state) {
+  cmsHPROFILE srgb = cmsCreate_sRGBProfile();
+  cmsHPROFILE target = adobe_rgb_profile();
+  cmsHTRANSFORM x =
+      cmsCreateTransform(srgb, TYPE_RGB_16, target, TYPE_RGB_16, INTENT_RELATIVE_COLORIMETRIC, 0);
+  const std::vector<std::uint8_t> in = random_bytes(6 * kSide * kSide);
+  std::vector<std::uint8_t> out(in.size());
+  for (auto _ : state) {
+    cmsDoTransform(x, in.data(), out.data(), static_cast<cmsUInt32Number>(kSide * kSide));
+    benchmark::DoNotOptimize(out.data());
+  }
+  cmsDeleteTransform(x);
+  cmsCloseProfile(target);
+  cmsCloseProfile(srgb);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kSide * kSide));
+}
+BENCHMARK(BM_lcms2_16bit_sRGB_to_AdobeRGB)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(lcms2_8bit, sRGB_to_DisplayP3, "display-p3")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(lcms2_8bit, sRGB_to_Rec2020, "rec2020")->Unit(benchmark::kMillisecond);
 

@@ -21,8 +21,8 @@ std::uint32_t codes_below(const std::array<double, 255>& t, double x) noexcept {
 
 }  // namespace
 
-std::optional<CodeThresholds> CodeThresholds::make(const TransferFunction& encoding, double noise) {
-  if (code_of(encoding, 0) != 0 || code_of(encoding, 1) != 255 || !(noise >= 0)) return {};
+std::optional<CodeThresholds> CodeThresholds::make(const TransferFunction& encoding) {
+  if (code_of(encoding, 0) != 0 || code_of(encoding, 1) != 255) return {};
   CodeThresholds t;
   // Bisection over the bit patterns of non-negative doubles, which order as
   // the values do: T_k is the last double of code ≤ k.
@@ -46,30 +46,28 @@ std::optional<CodeThresholds> CodeThresholds::make(const TransferFunction& encod
   // The fixed-point threshold of cell 0 is off by at most first·2⁻²² for
   // values below `first` (transform.cpp states the whole bound).
   t.floor_noise_ = std::ldexp(t.first_, -21);
-  noise += t.floor_noise_;
   const std::uint32_t octaves = static_cast<std::uint32_t>(-first_exponent);
 
-  // The cells at 2^m per octave, for the smallest m whose undecided cells
-  // (if any) all lie where the noise itself spans a gap between thresholds.
+  // The cells at 2^m per octave, for the smallest m that leaves none
+  // undecided (else 10).
   for (int m = 6; m <= 10; ++m) {
     const int shift = 23 - m;
+    const double margin = std::ldexp(1.0, -m - 3);
     const std::uint32_t count = octaves << m;
     std::vector<std::uint32_t> cells(count);
     std::size_t undecided = 0;
-    double undecided_end = 0;
     for (std::uint32_t i = 0; i < count; ++i) {
       const double a = std::bit_cast<float>(t.first_bits_ + (i << shift));
       const double b =
           i + 1 < count ? std::bit_cast<float>(t.first_bits_ + ((i + 1) << shift)) : 1.0;
-      const double low_end = i == 0 ? 0.0 : a;
-      const std::uint32_t c = codes_below(T, low_end - noise);
+      const double low_end = i == 0 ? 0.0 : a, window = a * margin;
+      const std::uint32_t c = codes_below(T, low_end - window);
       std::uint32_t word = c << kCodeShift;
       if (c < 255) {
-        const bool second = c + 1 < 255 && T[c + 1] <= b + noise;
+        const bool second = c + 1 < 255 && T[c + 1] <= b + window;
         if (second) {
           word |= kUndecided;
           ++undecided;
-          undecided_end = b;
         }
         const double f = std::round(T[c] / a * 0x1p22);
         word |= f >= kFractionMask ? kFractionMask : static_cast<std::uint32_t>(f);
@@ -78,8 +76,9 @@ std::optional<CodeThresholds> CodeThresholds::make(const TransferFunction& encod
       }
       cells[i] = word;
     }
-    if (undecided == 0 || undecided_end <= 4 * noise || m == 10) {
+    if (undecided == 0 || m == 10) {
       t.shift_ = shift;
+      t.margin_ = static_cast<float>(margin);
       t.last_cell_ = count - 1;
       t.cells_ = std::move(cells);
       t.undecided_ = undecided;

@@ -380,19 +380,9 @@ Result<Transform> Transform::make(const ColourSpace& from, const ColourSpace& to
     t.decode8_ = decode_table(t.decode_, 256);
     t.decode16_ = decode_table(t.decode_, 65536);
     if (t.to_rgb_) {
-      // The error bound of transform.hpp, row by row; the thresholds are
-      // built for the largest noise any pixel can have.
-      const float largest_sample = *std::max_element(t.decode8_->begin(), t.decode8_->end());
-      double noise = 0;
-      for (int i = 0; i < 3; ++i) {
-        double row = 0;
-        for (int j = 0; j < 3; ++j) {
-          t.noise_[3 * i + j] = std::fabs(t.matrix_[3 * i + j]) * 0x1p-20f;
-          row += t.noise_[3 * i + j];
-        }
-        noise = std::max(noise, row * largest_sample);
-      }
-      if (std::optional<CodeThresholds> c = CodeThresholds::make(t.encode_, noise * 1.01))
+      // The error bound of transform.hpp, row by row.
+      for (int i = 0; i < 9; ++i) t.noise_[i] = std::fabs(t.matrix_[i]) * 0x1p-20f;
+      if (std::optional<CodeThresholds> c = CodeThresholds::make(t.encode_))
         t.thresholds8_ = std::make_shared<const CodeThresholds>(std::move(*c));
     }
   }

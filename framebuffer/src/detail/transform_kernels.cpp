@@ -26,7 +26,7 @@ std::uint8_t u8(std::byte b) {
 void write_pixel(const std::byte* in, const std::uint8_t* rgb, std::byte* out, const P& p) {
   for (std::size_t j = 0; j < p.out_bytes; ++j) {
     const std::uint8_t s = p.destination[j];
-    out[j] = s < 3                  ? std::byte{rgb[s]}
+    out[j] = s < 3                 ? std::byte{rgb[s]}
              : s == P::kOpaqueByte ? std::byte{0xFF}
                                    : in[s - P::kFromSource];
   }
@@ -92,13 +92,17 @@ HWY_INLINE V8 PickSource(std::uint8_t s, V8 c0, V8 c1, V8 c2, V8 c3) {
   return s == 0 ? c0 : s == 1 ? c1 : s == 2 ? c2 : c3;
 }
 
-// One lane count of pixels (that of float vectors): the samples decoded by
-// table, the folded matrix and the error bound in float, the codes from the
-// threshold cells, as Transform::apply and CodeThresholds::decide compute
-// them in scalar.
-template <std::size_t In, std::size_t Out>
-void Transform8(const Transform& t, const std::byte* src_bytes, std::byte* dst_bytes,
-                std::size_t width, const P& p) {
+// One lane count of pixels (that of float vectors) at a time: the samples
+// decoded by table, the folded matrix and the error bound in float, the
+// codes from the threshold cells, as Transform::apply and
+// CodeThresholds::decide compute them in scalar. The six table lookups a
+// pixel (three decodings, three cells) are most of the time: a lookup costs
+// about as much as a load per lane on every x86 target, gathered or not
+// (BM_table_lookup in the benchmarks). Splitting the loop in two passes, so that the
+// cells' gathers wait on loads rather than on arithmetic, measured no faster.
+template <std::size_t In, std::size_t Out, bool Undecided>
+void Transform8Rows(const Transform& t, const std::byte* src_bytes, std::byte* dst_bytes,
+                    std::size_t width, const P& p) {
   const Transform::EightBitPlan plan = t.eight_bit_plan();
   const CodeThresholds& cells = *plan.thresholds;
   const auto* HWY_RESTRICT src = reinterpret_cast<const std::uint8_t*>(src_bytes);
@@ -119,6 +123,7 @@ void Transform8(const Transform& t, const std::byte* src_bytes, std::byte* dst_b
   const auto undecided = hn::Set(du, CodeThresholds::kUndecided);
   const VF fraction_unit = hn::Set(df, CodeThresholds::kFractionUnit);
   const VF floor_noise = hn::Set(df, cells.floor_noise());
+  const VF margin = hn::Set(df, cells.margin());
   const int shift = cells.shift();
   const float* HWY_RESTRICT m = plan.matrix;
   const float* HWY_RESTRICT e = plan.noise;
@@ -126,8 +131,9 @@ void Transform8(const Transform& t, const std::byte* src_bytes, std::byte* dst_b
 
   // Output channel k: its code, and whether it lies near a threshold.
   const auto channel = [&](std::size_t k, VF r, VF g, VF b, auto& near) {
-    const VF v = hn::Add(hn::Add(hn::Mul(hn::Set(df, m[3 * k]), r), hn::Mul(hn::Set(df, m[3 * k + 1]), g)),
-                         hn::Mul(hn::Set(df, m[3 * k + 2]), b));
+    const VF v =
+        hn::Add(hn::Add(hn::Mul(hn::Set(df, m[3 * k]), r), hn::Mul(hn::Set(df, m[3 * k + 1]), g)),
+                hn::Mul(hn::Set(df, m[3 * k + 2]), b));
     const VF noise =
         hn::Add(hn::Add(hn::Mul(hn::Set(df, e[3 * k]), r), hn::Mul(hn::Set(df, e[3 * k + 1]), g)),
                 hn::Mul(hn::Set(df, e[3 * k + 2]), b));
@@ -136,12 +142,13 @@ void Transform8(const Transform& t, const std::byte* src_bytes, std::byte* dst_b
     i = hn::Min(i, last_cell);
     const auto w = hn::GatherIndex(du, table, hn::BitCast(di, i));
     const VF a = hn::BitCast(df, hn::Add(hn::ShiftLeftSame(i, shift), first_bits));
-    const VF threshold =
-        hn::Mul(a, hn::Mul(hn::ConvertTo(df, hn::BitCast(di, hn::And(w, fraction_mask))),
-                           fraction_unit));
+    const VF threshold = hn::Mul(
+        a, hn::Mul(hn::ConvertTo(df, hn::BitCast(di, hn::And(w, fraction_mask))), fraction_unit));
     const auto above = hn::Ge(c, threshold);
-    near = hn::Or(near, hn::Le(hn::Abs(hn::Sub(c, threshold)), hn::Add(noise, floor_noise)));
-    near = hn::Or(near, hn::RebindMask(df, hn::TestBit(w, undecided)));
+    const VF bound = hn::Add(noise, floor_noise);
+    near = hn::Or(near, hn::Le(hn::Abs(hn::Sub(c, threshold)), bound));
+    near = hn::Or(near, hn::Gt(bound, hn::Mul(a, margin)));
+    if constexpr (Undecided) near = hn::Or(near, hn::RebindMask(df, hn::TestBit(w, undecided)));
     const VI code = hn::BitCast(di, hn::ShiftRight<CodeThresholds::kCodeShift>(w));
     return hn::Sub(code, hn::VecFromMask(di, hn::RebindMask(di, above)));
   };
@@ -156,12 +163,12 @@ void Transform8(const Transform& t, const std::byte* src_bytes, std::byte* dst_b
       hn::LoadInterleaved3(d8, src + 3 * x, c0, c1, c2);
       c3 = hn::Set(d8, 0xFF);
     }
-    const VF r = hn::GatherIndex(
-        df, plan.decode, hn::PromoteTo(di, PickSource(p.source_rgb[0], c0, c1, c2, c3)));
-    const VF g = hn::GatherIndex(
-        df, plan.decode, hn::PromoteTo(di, PickSource(p.source_rgb[1], c0, c1, c2, c3)));
-    const VF b = hn::GatherIndex(
-        df, plan.decode, hn::PromoteTo(di, PickSource(p.source_rgb[2], c0, c1, c2, c3)));
+    const VF r = hn::GatherIndex(df, plan.decode,
+                                 hn::PromoteTo(di, PickSource(p.source_rgb[0], c0, c1, c2, c3)));
+    const VF g = hn::GatherIndex(df, plan.decode,
+                                 hn::PromoteTo(di, PickSource(p.source_rgb[1], c0, c1, c2, c3)));
+    const VF b = hn::GatherIndex(df, plan.decode,
+                                 hn::PromoteTo(di, PickSource(p.source_rgb[2], c0, c1, c2, c3)));
     auto near = hn::FirstN(df, 0);
     const V8 R = hn::DemoteTo(d8, channel(0, r, g, b, near));
     const V8 G = hn::DemoteTo(d8, channel(1, r, g, b, near));
@@ -181,6 +188,15 @@ void Transform8(const Transform& t, const std::byte* src_bytes, std::byte* dst_b
     }
   }
   transform_pixels(t, src_bytes + In * x, dst_bytes + Out * x, width - x, p);
+}
+
+// Tables without undecided cells (the common curves) skip the flag's test.
+template <std::size_t In, std::size_t Out>
+void Transform8(const Transform& t, const std::byte* s, std::byte* d, std::size_t w, const P& p) {
+  if (t.eight_bit_plan().thresholds->undecided_cells() == 0)
+    Transform8Rows<In, Out, false>(t, s, d, w, p);
+  else
+    Transform8Rows<In, Out, true>(t, s, d, w, p);
 }
 
 void Transform8_33(const Transform& t, const std::byte* s, std::byte* d, std::size_t w,
@@ -252,12 +268,11 @@ std::optional<Transform8Path> find_transform8_path(const PixelFormat& src, const
       if (d->channel == kRGB[c]) p.destination[j] = c;
   }
   const std::size_t i = dispatch_index(target.bits);
-  Transform8Kernel kernel =
-      p.in_bytes == 3
-          ? (p.out_bytes == 3 ? HWY_DISPATCH_TABLE(Transform8_33)[i]
-                              : HWY_DISPATCH_TABLE(Transform8_34)[i])
-          : (p.out_bytes == 3 ? HWY_DISPATCH_TABLE(Transform8_43)[i]
-                              : HWY_DISPATCH_TABLE(Transform8_44)[i]);
+  Transform8Kernel kernel = p.in_bytes == 3
+                                ? (p.out_bytes == 3 ? HWY_DISPATCH_TABLE(Transform8_33)[i]
+                                                    : HWY_DISPATCH_TABLE(Transform8_34)[i])
+                                : (p.out_bytes == 3 ? HWY_DISPATCH_TABLE(Transform8_43)[i]
+                                                    : HWY_DISPATCH_TABLE(Transform8_44)[i]);
   return Transform8Path{kernel_name({src.name, dst.name, "transform"}, target), kernel, p};
 }
 

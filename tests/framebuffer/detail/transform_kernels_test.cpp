@@ -1,9 +1,9 @@
 // The 8-bit RGB transform kernel on every SIMD target this machine runs,
-// Highway's fallback included, against Transform::apply — which the colour
-// tests hold to round(255·v) of the double path for every 8-bit colour —
-// byte for byte: all 2²⁴ colours for RGB888 and RGBA8888 (alpha passed
-// through), the other layouts on every width to 70 (every vector tail), and
-// the pipeline choosing the kernel for images.
+// Highway's fallback included, against Transform::apply byte for byte: every
+// layout pair on every width to 70 (every vector tail), for a common curve
+// and for a 0.1 power so steep at white that some threshold cells hold two
+// codes (the always-fall-back flag); and the pipeline choosing the kernel.
+// tests/exhaustive runs all 2²⁴ colours.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -21,108 +21,64 @@ Transform make_transform(const std::string& from, const std::string& to) {
       .value();
 }
 
-const std::vector<std::pair<std::string, std::string>> kPairs{
-    {"srgb", "adobe-rgb"},  {"adobe-rgb", "srgb"}, {"srgb", "display-p3"},
-    {"display-p3", "srgb"}, {"srgb", "rec2020"},   {"rec2020", "srgb"}};
-
-// Every 8-bit colour once, as RGB triples in r, g, b order.
-std::vector<std::uint8_t> every_colour() {
-  std::vector<std::uint8_t> rgb(3u << 24);
-  for (std::size_t i = 0; i < (1u << 24); ++i) {
-    rgb[3 * i] = static_cast<std::uint8_t>(i >> 16);
-    rgb[3 * i + 1] = static_cast<std::uint8_t>(i >> 8);
-    rgb[3 * i + 2] = static_cast<std::uint8_t>(i);
-  }
-  return rgb;
-}
-
-TEST(TransformKernels, EveryColourOnEveryTargetIsTransformApplys) {
-  const std::vector<SimdTarget> targets = available_simd_targets();
-  const std::vector<std::uint8_t> rgb = every_colour();
-  const std::size_t n = std::size_t{1} << 24;
-  // RGBA8888: the same colours, alpha from a pattern that visits every value.
-  std::vector<std::uint8_t> rgba(4 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int c = 0; c < 3; ++c) rgba[4 * i + c] = rgb[3 * i + c];
-    rgba[4 * i + 3] = static_cast<std::uint8_t>(i * 37 + 11);
-  }
-  std::vector<std::uint8_t> want(3 * n), got3(3 * n), got4(4 * n);
-  for (const auto& [from, to] : kPairs) {
-    const Transform t = make_transform(from, to);
-    t.apply(std::span<const std::uint8_t>(rgb), std::span<std::uint8_t>(want));
-    for (const SimdTarget& target : targets) {
-      SCOPED_TRACE(from + " → " + to + " on " + target.name);
-      const auto rgb888 = find_transform8_path(formats::RGB888, formats::RGB888, t, target);
-      const auto rgba8888 = find_transform8_path(formats::RGBA8888, formats::RGBA8888, t, target);
-      ASSERT_TRUE(rgb888 && rgba8888);
-      rgb888->kernel(t, reinterpret_cast<const std::byte*>(rgb.data()),
-                     reinterpret_cast<std::byte*>(got3.data()), n, rgb888->params);
-      rgba8888->kernel(t, reinterpret_cast<const std::byte*>(rgba.data()),
-                       reinterpret_cast<std::byte*>(got4.data()), n, rgba8888->params);
-      std::size_t differ3 = 0, differ4 = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        for (int c = 0; c < 3; ++c) {
-          differ3 += got3[3 * i + c] != want[3 * i + c];
-          differ4 += got4[4 * i + c] != want[3 * i + c];
-        }
-        differ4 += got4[4 * i + 3] != rgba[4 * i + 3];
-      }
-      EXPECT_EQ(differ3, 0u);
-      EXPECT_EQ(differ4, 0u);
-    }
-  }
-}
-
 // Random pixels in every layout pair of 3- and 4-byte RGB formats, at every
 // width to 70 and a few wider rows, on every target.
 TEST(TransformKernels, EveryLayoutAndWidthIsTransformApplys) {
   const std::vector<SimdTarget> targets = available_simd_targets();
-  const Transform t = make_transform("display-p3", "srgb");
-  const PixelFormat layouts[] = {formats::RGB888,   formats::BGR888,   formats::RGBA8888,
-                                 formats::BGRA8888, formats::ARGB8888, formats::RGBX8888};
-  std::mt19937 rng(2026);
-  int pairs = 0;
-  for (const PixelFormat& a : layouts)
-    for (const PixelFormat& b : layouts) {
-      if (!find_transform8_path(a, b, t, targets.back())) continue;
-      ++pairs;
-      std::vector<std::size_t> widths;
-      for (std::size_t w = 1; w <= 70; ++w) widths.push_back(w);
-      widths.insert(widths.end(), {255, 1001});
-      for (const std::size_t w : widths) {
-        Image src = *Image::make(w, 1, a);
-        for (std::byte& v : src.bytes()) v = static_cast<std::byte>(rng() & 0xFF);
-        // The reference: the colours as RGB888 through Transform::apply, the
-        // alpha the general path writes.
-        Image general = *Image::make(w, 1, b);
-        ConvertOptions off;
-        off.fast_paths = false;
-        ASSERT_TRUE(convert(src.view(), general.view(), off));
-        Image rgb_in = *Image::make(w, 1, formats::RGB888), rgb_out = rgb_in;
-        ASSERT_TRUE(convert(src.view(), rgb_in.view(), off));
-        const auto* in = reinterpret_cast<const std::uint8_t*>(std::as_const(rgb_in).view().row(0));
-        t.apply(std::span<const std::uint8_t>(in, 3 * w),
-                std::span<std::uint8_t>(reinterpret_cast<std::uint8_t*>(rgb_out.view().row(0)),
-                                        3 * w));
-        Image want = *Image::make(w, 1, b);
-        ASSERT_TRUE(convert(rgb_out.view(), want.view(), off));
-        for (std::size_t x = 0; x < w; ++x)  // the alpha, or X, of the general path
-          for (std::size_t j = 0; j < b.channel_count; ++j)
-            if (b.fields[j].channel == Channel::A || b.fields[j].channel == Channel::X) {
-              const std::size_t byte = b.bytes_per_pixel() * x + b.fields[j].shift / 8;
-              want.bytes()[byte] = general.bytes()[byte];
-            }
-        for (const SimdTarget& target : targets) {
-          const auto path = find_transform8_path(a, b, t, target);
-          ASSERT_TRUE(path);
-          SCOPED_TRACE(path->name + ", width " + std::to_string(w));
-          Image got = *Image::make(w, 1, b);
-          path->kernel(t, std::as_const(src).view().row(0), got.view().row(0), w, path->params);
-          ASSERT_TRUE(std::equal(got.bytes().begin(), got.bytes().end(), want.bytes().begin()));
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"display-p3", "srgb"}, {"srgb", "rgb:0.64,0.33,0.30,0.60,0.15,0.06,D65,gamma:0.1"}}) {
+    const Transform t = make_transform(from, to);
+    ASSERT_NE(t.eight_bit_plan().thresholds, nullptr);
+    const PixelFormat layouts[] = {formats::RGB888,   formats::BGR888,   formats::RGBA8888,
+                                   formats::BGRA8888, formats::ARGB8888, formats::RGBX8888};
+    std::mt19937 rng(2026);
+    int pairs = 0;
+    if (to != "srgb") {
+      EXPECT_GT(t.eight_bit_plan().thresholds->undecided_cells(), 0u);
+    }
+    for (const PixelFormat& a : layouts)
+      for (const PixelFormat& b : layouts) {
+        if (!find_transform8_path(a, b, t, targets.back())) continue;
+        ++pairs;
+        std::vector<std::size_t> widths;
+        for (std::size_t w = 1; w <= 70; ++w) widths.push_back(w);
+        widths.insert(widths.end(), {255, 1001});
+        for (const std::size_t w : widths) {
+          Image src = *Image::make(w, 1, a);
+          for (std::byte& v : src.bytes()) v = static_cast<std::byte>(rng() & 0xFF);
+          // The reference: the colours as RGB888 through Transform::apply, the
+          // alpha the general path writes.
+          Image general = *Image::make(w, 1, b);
+          ConvertOptions off;
+          off.fast_paths = false;
+          ASSERT_TRUE(convert(src.view(), general.view(), off));
+          Image rgb_in = *Image::make(w, 1, formats::RGB888), rgb_out = rgb_in;
+          ASSERT_TRUE(convert(src.view(), rgb_in.view(), off));
+          const auto* in =
+              reinterpret_cast<const std::uint8_t*>(std::as_const(rgb_in).view().row(0));
+          t.apply(std::span<const std::uint8_t>(in, 3 * w),
+                  std::span<std::uint8_t>(reinterpret_cast<std::uint8_t*>(rgb_out.view().row(0)),
+                                          3 * w));
+          Image want = *Image::make(w, 1, b);
+          ASSERT_TRUE(convert(rgb_out.view(), want.view(), off));
+          for (std::size_t x = 0; x < w; ++x)  // the alpha, or X, of the general path
+            for (std::size_t j = 0; j < b.channel_count; ++j)
+              if (b.fields[j].channel == Channel::A || b.fields[j].channel == Channel::X) {
+                const std::size_t byte = b.bytes_per_pixel() * x + b.fields[j].shift / 8;
+                want.bytes()[byte] = general.bytes()[byte];
+              }
+          for (const SimdTarget& target : targets) {
+            const auto path = find_transform8_path(a, b, t, target);
+            ASSERT_TRUE(path);
+            SCOPED_TRACE(path->name + ", width " + std::to_string(w));
+            Image got = *Image::make(w, 1, b);
+            path->kernel(t, std::as_const(src).view().row(0), got.view().row(0), w, path->params);
+            ASSERT_TRUE(std::equal(got.bytes().begin(), got.bytes().end(), want.bytes().begin()));
+          }
         }
       }
-    }
-  EXPECT_EQ(pairs, 36);
+    EXPECT_EQ(pairs, 36);
+  }
 }
 
 // convert() takes the kernel for 8-bit RGB between spaces, and not where a

@@ -8,21 +8,24 @@
 // doubles with the transfer function itself, so they are the double path's
 // own, not an inverse formula's.
 //
-// A pixel kernel has a float v with |v − V| within a stated noise bound.
-// The float line from `first` (a power of two below T₀/2) to 1 is cut into
-// cells of 2^m per octave, indexed by the float's bits, (bits(v) − bits(first))
-// >> (23 − m); values below `first` fall in cell 0. Each cell [a, b) stores
-// the code c of the values just below it and the one threshold T that lies in
-// [a − noise, b + noise] (m is chosen so that there is at most one), as a
-// 32-bit word: c in the top 8 bits, a flag bit, and T/a in 23 bits of fixed
-// point (T = a·f·2⁻²², so T ∈ [0, 2a); a threshold farther up is stored as
-// the largest such f, which no value in the cell reaches). Then
-//   code = c + (v ≥ T), exact unless |v − T| ≤ noise,
-// where the caller falls back to the double path. A cell that holds more
-// than one threshold (only where the noise is as wide as the gap between
-// codes, at the black end of steep curves) has the flag set: always the
-// fallback. The tests check every 8-bit input of the common spaces against
-// the double path.
+// A pixel kernel has a float v and a bound `noise` on |v − V|. The float
+// line from `first` (a power of two at most T₀/2) to 1 is cut into cells of
+// 2^m per octave, indexed by the float's bits, (bits(v) − bits(first)) >>
+// (23 − m); values below `first` fall in cell 0. Each cell [a, b) has a
+// margin a·2⁻ᵐ (its own width), and m is chosen so that at most one
+// threshold lies within the margin of the cell; the cell stores the code c
+// of the values below that window and that one threshold T as a 32-bit
+// word: c in the top 8 bits, a flag bit, and T/a in 23 bits of fixed point
+// (T = a·f·2⁻²², so T ∈ [0, 2a); a threshold farther up is stored as the
+// largest such f, which no value in the cell reaches). Then
+//   code = c + (v ≥ T), exact unless |v − T| ≤ noise or noise > a·2⁻ᵐ,
+// where the caller falls back to the double path. A margin in proportion to
+// the cell, not one noise bound for every value, keeps dark colours (whose
+// noise is as small as they are) decided by the cells even where the codes
+// are denser than the noise of bright ones. A cell that holds two
+// thresholds whatever m (only for curves steeper than any colour space's)
+// has the flag set: always the fallback. The tests check every 8-bit input
+// of the common spaces against the double path.
 #pragma once
 
 #include <array>
@@ -43,10 +46,9 @@ class CodeThresholds {
   static constexpr std::uint32_t kFractionMask = kUndecided - 1;
   static constexpr float kFractionUnit = 0x1p-22f;  // T = a·f·2⁻²²
 
-  // The thresholds of `encoding` for values whose float error may reach
-  // `noise` (absolute, the largest over the caller's values); nullopt when
-  // the curve is not a monotone map of 0–1 onto codes 0–255.
-  static std::optional<CodeThresholds> make(const TransferFunction& encoding, double noise);
+  // The thresholds of `encoding`; nullopt when the curve does not map 0 and
+  // 1 to codes 0 and 255 monotonically.
+  static std::optional<CodeThresholds> make(const TransferFunction& encoding);
 
   struct Decision {
     std::uint32_t code;
@@ -59,8 +61,9 @@ class CodeThresholds {
     const float a = std::bit_cast<float>(first_bits_ + (i << shift_));
     const float t = a * (static_cast<float>(w & kFractionMask) * kFractionUnit);
     const float distance = v < t ? t - v : v - t;
+    const float bound = noise + floor_noise_;
     return {(w >> kCodeShift) + (v >= t ? 1u : 0u),
-            distance <= noise + floor_noise_ || (w & kUndecided) != 0};
+            distance <= bound || bound > a * margin_ || (w & kUndecided) != 0};
   }
   std::uint32_t cell(float v) const noexcept {
     const float key = v > first_ ? v : first_;
@@ -72,6 +75,7 @@ class CodeThresholds {
   float first() const noexcept { return first_; }
   std::uint32_t first_bits() const noexcept { return first_bits_; }
   int shift() const noexcept { return shift_; }
+  float margin() const noexcept { return margin_; }  // 2⁻ᵐ⁻³
   std::uint32_t last_cell() const noexcept { return last_cell_; }
   const std::uint32_t* cells() const noexcept { return cells_.data(); }
   std::size_t cell_count() const noexcept { return cells_.size(); }
@@ -88,6 +92,7 @@ class CodeThresholds {
   float first_ = 0;
   std::uint32_t first_bits_ = 0;
   int shift_ = 0;
+  float margin_ = 0;
   std::uint32_t last_cell_ = 0;
   float floor_noise_ = 0;
   std::size_t undecided_ = 0;
