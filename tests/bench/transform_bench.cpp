@@ -104,8 +104,9 @@ BENCHMARK(BM_lcms2_sRGB8_to_Lab_float)->Unit(benchmark::kMillisecond);
 
 // --- float RGB → XYZ ---------------------------------------------------------
 
-void BM_colourconv_sRGB_float_to_XYZ(benchmark::State& state) {
-  const Transform t = transform("srgb", "xyz");
+// The Transform on float pixels, `from` → `to`.
+void float_transform(benchmark::State& state, const char* from, const char* to) {
+  const Transform t = transform(from, to);
   const std::vector<float> in = random_floats(3 * kPixels);
   std::vector<float> out(3 * kPixels);
   for (auto _ : state) {
@@ -113,6 +114,10 @@ void BM_colourconv_sRGB_float_to_XYZ(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
   }
   pixels_per_second(state);
+}
+
+void BM_colourconv_sRGB_float_to_XYZ(benchmark::State& state) {
+  float_transform(state, "srgb", "xyz");
 }
 BENCHMARK(BM_colourconv_sRGB_float_to_XYZ)->Unit(benchmark::kMillisecond);
 
@@ -159,14 +164,7 @@ BENCHMARK(BM_OCIO_sRGB_float_to_XYZ)->Unit(benchmark::kMillisecond);
 // --- float linear RGB → XYZ, the matrix alone --------------------------------------
 
 void BM_colourconv_linear_float_to_XYZ(benchmark::State& state) {
-  const Transform t = transform("srgb-linear", "xyz");
-  const std::vector<float> in = random_floats(3 * kPixels);
-  std::vector<float> out(3 * kPixels);
-  for (auto _ : state) {
-    t.apply(std::span<const float>(in), std::span<float>(out));
-    benchmark::DoNotOptimize(out.data());
-  }
-  pixels_per_second(state);
+  float_transform(state, "srgb-linear", "xyz");
 }
 BENCHMARK(BM_colourconv_linear_float_to_XYZ)->Unit(benchmark::kMillisecond);
 
