@@ -1,6 +1,8 @@
 #include "colourconv/fb/pipeline.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstring>
 #include <mutex>
 #include <optional>
 
@@ -19,7 +21,15 @@ namespace {
 
 constexpr int kR = 0, kG = 1, kB = 2, kA = 3;
 
-enum class Route : std::uint8_t { Fast, Indices, Integer, IndicesBy8BitCodes, Transform8, Float };
+enum class Route : std::uint8_t {
+  Fast,
+  Indices,
+  Integer,
+  IndicesBy8BitCodes,
+  Transform8,
+  Transform16,
+  Float
+};
 
 enum class OpKind : std::uint8_t { Unpremultiply, Transform, Luma, Premultiply };
 
@@ -67,8 +77,58 @@ std::string dims(std::size_t w, std::size_t h) {
   return std::to_string(w) + "x" + std::to_string(h);
 }
 
+// The samples of a 16-bit RGB pixel for Route::Transform16: byte offsets
+// of R, G, B in the source, and for each destination sample its source (0–2
+// the converted R, G, B, kFromSource + o the source's sample at byte o, the
+// alpha; kOpaque 65535) and its byte offset.
+struct Rgb16Layout {
+  static constexpr std::uint8_t kFromSource = 4, kOpaque = 0xFF;
+  std::size_t in_bytes = 6, out_bytes = 6, samples = 3;
+  std::array<std::uint8_t, 3> source_rgb{};
+  std::array<std::uint8_t, 4> from{}, offset{};
+};
+
+bool rgb16_samples(const PixelFormat& f) noexcept {
+  if (f.packing != Packing::Bytes || f.sample != SampleType::Unsigned || !f.is_rgb() ||
+      f.alpha == AlphaKind::Premultiplied || (f.channel_count != 3 && f.channel_count != 4))
+    return false;
+  for (std::size_t i = 0; i < f.channel_count; ++i)
+    if (f.fields[i].bits != 16) return false;
+  return true;
+}
+
+std::optional<Rgb16Layout> rgb16_layout(const PixelFormat& src, const PixelFormat& dst) {
+  if (!rgb16_samples(src) || !rgb16_samples(dst)) return std::nullopt;
+  Rgb16Layout l;
+  l.in_bytes = src.bytes_per_pixel(), l.out_bytes = dst.bytes_per_pixel();
+  l.samples = dst.channel_count;
+  constexpr Channel kRGB[3] = {Channel::R, Channel::G, Channel::B};
+  for (std::size_t c = 0; c < 3; ++c)
+    l.source_rgb[c] = static_cast<std::uint8_t>(src.field(kRGB[c])->shift / 8);
+  for (std::size_t j = 0; j < dst.channel_count; ++j) {
+    const ChannelField& d = dst.fields[j];
+    l.offset[j] = static_cast<std::uint8_t>(d.shift / 8);
+    l.from[j] = Rgb16Layout::kOpaque;
+    for (std::uint8_t c = 0; c < 3; ++c)
+      if (d.channel == kRGB[c]) l.from[j] = c;
+    if (d.channel == Channel::A)
+      if (const ChannelField* a = src.field(Channel::A))
+        l.from[j] = static_cast<std::uint8_t>(Rgb16Layout::kFromSource + a->shift / 8);
+  }
+  return l;
+}
+
+std::uint16_t sample16(const std::byte* p) noexcept {
+  static_assert(std::endian::native ==
+                std::endian::little);  // the samples' order (pixel_format.hpp)
+  std::uint16_t v;
+  std::memcpy(&v, p, 2);
+  return v;
+}
+
 // Working storage of one strip's rows, grown on first use.
 struct Scratch {
+  std::vector<std::uint16_t> rgb16_in, rgb16_out;
   std::vector<float> rgba, rgb_in, rgb_out;
   std::vector<std::uint32_t> codes;
   std::vector<std::uint8_t> indices;
@@ -107,6 +167,8 @@ struct Pipeline::Plan {
   std::shared_ptr<const Plan> to_rgb888;
   // Route::Transform8: 8-bit RGB to 8-bit RGB through `transform` alone.
   detail::Transform8Path transform8;
+  // Route::Transform16: 16-bit RGB to 16-bit RGB through `transform` alone.
+  Rgb16Layout rgb16;
 
   // One row of `width` pixels; the x of an index beyond the source's
   // palette, or kAllIndicesValid.
@@ -265,6 +327,13 @@ Result<Pipeline> Pipeline::make(const ImageDescription& src, const ImageDescript
           plan->transform8 = std::move(*k);
           plan->path = plan->transform8.name;
         }
+      // And between 16-bit RGB pixels: Transform's correctly rounded 16-bit path.
+      if (options.fast_paths && plan->ops.size() == 1)
+        if (std::optional<Rgb16Layout> l = rgb16_layout(sf, df)) {
+          plan->route = Route::Transform16;
+          plan->rgb16 = *l;
+          plan->path = "general/transform16";
+        }
     } else if (op == OpKind::Luma) {
       plan->luma_weights = luma_weights(dst.space, options.luma);
       plan->linear_luma = options.luma_domain == Domain::Linear;
@@ -382,6 +451,26 @@ std::size_t Pipeline::Plan::row(const std::byte* in, std::byte* out, std::size_t
     case Route::Transform8:
       transform8.kernel(*transform, in, out, w, transform8.params);
       return detail::kAllIndicesValid;
+    case Route::Transform16: {
+      s.rgb16_in.resize(3 * w), s.rgb16_out.resize(3 * w);
+      const Rgb16Layout& l = rgb16;
+      for (std::size_t x = 0; x < w; ++x)
+        for (std::size_t c = 0; c < 3; ++c)
+          s.rgb16_in[3 * x + c] = sample16(in + l.in_bytes * x + l.source_rgb[c]);
+      transform->apply(std::span<const std::uint16_t>(s.rgb16_in),
+                       std::span<std::uint16_t>(s.rgb16_out));
+      for (std::size_t x = 0; x < w; ++x)
+        for (std::size_t j = 0; j < l.samples; ++j) {
+          const std::uint8_t f = l.from[j];
+          const std::uint16_t v =
+              f < 3 ? s.rgb16_out[3 * x + f]
+              : f == Rgb16Layout::kOpaque
+                  ? std::uint16_t{65535}
+                  : sample16(in + l.in_bytes * x + (f - Rgb16Layout::kFromSource));
+          std::memcpy(out + l.out_bytes * x + l.offset[j], &v, 2);
+        }
+      return detail::kAllIndicesValid;
+    }
     case Route::Float:
       return float_row(in, out, w, s);
   }
@@ -520,6 +609,9 @@ std::vector<std::string> Pipeline::ops() const {
       break;
     case Route::Transform8:
       out.push_back("kernel:" + p.transform8.name);
+      break;
+    case Route::Transform16:
+      out.emplace_back("transform16");
       break;
     case Route::Float:
       for (OpKind op : p.ops) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <mutex>
 #include <type_traits>
 
 #if defined(__SSE__)
@@ -325,6 +327,28 @@ bool round_trip_is_identity(const RgbSpace& a, const RgbSpace& b) noexcept {
 
 }  // namespace
 
+struct Transform::SixteenBit {
+  std::once_flag once;
+  std::vector<double> decode;  // code → linear
+  // thresholds[k] is T_{k−1}, the linear value between codes k − 1 and k,
+  // for k = 1–65535; thresholds[0] = −∞ and thresholds[65536] = +∞.
+  std::vector<double> thresholds;
+};
+
+const Transform::SixteenBit& Transform::sixteen_bit() const {
+  SixteenBit& s = *sixteen_;
+  std::call_once(s.once, [&] {
+    s.decode.resize(65536);
+    for (std::size_t i = 0; i < 65536; ++i) s.decode[i] = decode_.decode(i / 65535.0);
+    s.thresholds.resize(65537);
+    s.thresholds[0] = -std::numeric_limits<double>::infinity();
+    s.thresholds[65536] = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 1; k < 65536; ++k)
+      s.thresholds[k] = encode_.decode((static_cast<double>(k) - 0.5) / 65535.0);
+  });
+  return s;
+}
+
 Result<Transform> Transform::make(const ColourSpace& from, const ColourSpace& to,
                                   const ConversionOptions& options) {
   Result<Conversion> c = Conversion::make(from, to, options);
@@ -374,9 +398,15 @@ Result<Transform> Transform::make(const ColourSpace& from, const ColourSpace& to
     const Matrix3 m =
         t.to_rgb_ ? XYZ_to_RGB_matrix(to.rgb, options.white, options.adaptation) * to_hub : to_hub;
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) t.matrix_[3 * i + j] = static_cast<float>(m[i][j]);
+      for (int j = 0; j < 3; ++j) {
+        t.matrix_[3 * i + j] = static_cast<float>(m[i][j]);
+        t.matrix_d_[3 * i + j] = m[i][j];
+      }
     t.decode_ = from.rgb.transfer;
     t.encode_ = t.to_rgb_ ? to.rgb.transfer : TransferFunction();
+    const TransferKind e = t.encode_.kind();
+    if (!t.to_lab_ && e != TransferKind::rec709_OETF && e != TransferKind::rec2020_OETF)
+      t.sixteen_ = std::make_shared<SixteenBit>();
     t.decode8_ = decode_table(t.decode_, 256);
     t.decode16_ = decode_table(t.decode_, 65536);
     if (t.to_rgb_) {
@@ -480,9 +510,33 @@ void Transform::apply(std::span<const std::uint16_t> in,
   if (device_) return apply_device(in, out, 65535, 65535);
   const std::size_t nin = conversion_.from().channels(), nout = conversion_.to().channels();
   const std::size_t pixels = std::min(in.size() / nin, out.size() / nout);
+  if (sixteen_) {
+    // transform.hpp: the code of the double value, unless a threshold lies
+    // within the error bound, 2⁻⁴⁶·S (S = |m₀|x₀ + |m₁|x₁ + |m₂|x₂; the
+    // double sums are within a few 2⁻⁵³·S, the thresholds within a few
+    // 2⁻⁵³ of T ≤ S where they are compared).
+    const SixteenBit& s = sixteen_bit();
+    const double* d = s.decode.data();
+    const double* T = s.thresholds.data();
+    const double* m = matrix_d_;
+    for (std::size_t p = 0; p < pixels; ++p) {
+      const double r = d[in[3 * p]], g = d[in[3 * p + 1]], b = d[in[3 * p + 2]];
+      bool near = false;
+      for (int i = 0; i < 3; ++i) {
+        const double v = (m[3 * i] * r + m[3 * i + 1] * g) + m[3 * i + 2] * b;
+        const double bound = 0x1p-46 * ((std::fabs(m[3 * i] * r) + std::fabs(m[3 * i + 1] * g)) +
+                                        std::fabs(m[3 * i + 2] * b));
+        const std::uint16_t code = quantise<std::uint16_t>(encode_.encode(v), 65535);
+        out[3 * p + static_cast<std::size_t>(i)] = code;
+        near |= !(v - T[code] > bound) || !(T[code + 1] - v > bound);
+      }
+      if (near)
+        per_pixel(conversion_, in.subspan(3 * p, 3), out.subspan(3 * p, 3), 1, 65535.0, 65535);
+    }
+    return;
+  }
   if (compiled_ && !to_lab_) {
-    // 16-bit output needs more than a table indexed by 16-bit linear values
-    // in the dark (sRGB's slope there is 12.92): the encoding is computed.
+    // Into a camera OETF: the encoding computed from the float value.
     const float* d = decode16_->data();
     const float* m = matrix_;
     for (std::size_t p = 0; p < pixels; ++p) {

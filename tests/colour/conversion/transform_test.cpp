@@ -96,25 +96,50 @@ TEST(Transform, EightBitSRGBToFloatLabAgreesWithTheDoublePath) {
   EXPECT_LE(worst, test::kFloatPipeline);
 }
 
-TEST(Transform, SixteenBitWithinOneCode) {
+// 16-bit RGB → RGB (and XYZ) against round(65535·v) of the double path: a
+// dense random sample, every grey, and — counted, so that the test shows it
+// has them — the samples whose 65535·v lies within 0.01 of a half code,
+// where a float path's error (about 0.007 of a code at white) rounds the
+// wrong way.
+TEST(Transform, SixteenBitIsCorrectlyRounded) {
   std::mt19937 random(2026);
   std::uniform_int_distribution<int> code(0, 65535);
-  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
-           {"srgb", "display-p3"}, {"srgb", "rec2020"}, {"adobe-rgb", "srgb"}}) {
+  for (const auto& [from, to] :
+       std::vector<std::pair<std::string, std::string>>{{"srgb", "adobe-rgb"},
+                                                        {"adobe-rgb", "srgb"},
+                                                        {"srgb", "display-p3"},
+                                                        {"display-p3", "srgb"},
+                                                        {"srgb", "rec2020"},
+                                                        {"rec2020", "srgb"},
+                                                        {"srgb", "xyz"},
+                                                        {"srgb", kRec2020PQ}}) {
     const Transform t = make(from, to);
-    std::vector<std::uint16_t> in(3 * 100000), out(in.size());
-    for (auto& v : in) v = static_cast<std::uint16_t>(code(random));
+    constexpr std::size_t kRandom = 300000, kGreys = 65536;
+    std::vector<std::uint16_t> in(3 * (kRandom + kGreys)), out(in.size());
+    for (std::size_t i = 0; i < 3 * kRandom; ++i) in[i] = static_cast<std::uint16_t>(code(random));
+    for (std::size_t g = 0; g < kGreys; ++g)
+      for (std::size_t c = 0; c < 3; ++c) in[3 * (kRandom + g) + c] = static_cast<std::uint16_t>(g);
     t.apply(std::span<const std::uint16_t>(in), std::span<std::uint16_t>(out));
-    long worst = 0;
-    for (std::size_t p = 0; p < 100000; ++p) {
+    long differ = 0, near_half = 0;
+    for (std::size_t p = 0; p < kRandom + kGreys; ++p) {
       const std::vector<double> v{in[3 * p] / 65535.0, in[3 * p + 1] / 65535.0,
                                   in[3 * p + 2] / 65535.0};
       const ConvertedColour ref = t.conversion().apply(v);
-      for (std::size_t c = 0; c < 3; ++c)
-        worst = std::max(worst, std::labs(out[3 * p + c] - expected_code(ref.values[c], 65535)));
+      for (std::size_t c = 0; c < 3; ++c) {
+        const double scaled = 65535 * ref.values[c];
+        near_half +=
+            scaled > 0 && scaled < 65535 && std::abs(scaled - std::floor(scaled) - 0.5) < 0.01;
+        const long want = expected_code(ref.values[c], 65535);
+        if (out[3 * p + c] != want && ++differ <= 5)
+          ADD_FAILURE() << from << " → " << to << ": (" << in[3 * p] << ", " << in[3 * p + 1]
+                        << ", " << in[3 * p + 2] << ") channel " << c << " gave " << out[3 * p + c]
+                        << ", want " << want << " (65535·v " << scaled << ")";
+      }
     }
-    std::printf("%s → %s uint16: largest difference %ld code\n", from.c_str(), to.c_str(), worst);
-    EXPECT_LE(worst, 1) << from << " → " << to;
+    std::printf("%s → %s uint16: %ld samples differ; %ld within 0.01 of a half code\n",
+                from.c_str(), to.c_str(), differ, near_half);
+    EXPECT_EQ(differ, 0) << from << " → " << to;
+    EXPECT_GT(near_half, 10000) << from << " → " << to;
   }
 }
 

@@ -98,3 +98,44 @@ TEST(TransformKernels, ConvertChoosesTheKernel) {
 
 }  // namespace
 }  // namespace colourconv::fb::detail
+
+namespace colourconv::fb::detail {
+namespace {
+
+// 16-bit RGB images between spaces go through Transform::apply's correctly
+// rounded 16-bit path, alpha passed through, in every layout of RGB161616
+// and RGBA16161616.
+TEST(TransformKernels, SixteenBitImagesTakeTheTransformsSixteenBitPath) {
+  const Transform t = make_transform("srgb", "display-p3");
+  std::mt19937 rng(16);
+  for (const PixelFormat& a : {formats::RGB161616, formats::RGBA16161616})
+    for (const PixelFormat& b : {formats::RGB161616, formats::RGBA16161616}) {
+      SCOPED_TRACE(std::string(a.name) + " → " + std::string(b.name));
+      const std::size_t w = 333;
+      Image src = *Image::make(w, 2, a);
+      for (std::byte& v : src.bytes()) v = static_cast<std::byte>(rng() & 0xFF);
+      Image dst = *Image::make(w, 2, b);
+      dst.set_space(*rgb_space_by_name("display-p3"));
+      const Result<ConvertReport> r = convert(std::as_const(src).view(), dst.view());
+      ASSERT_TRUE(r);
+      EXPECT_EQ(r->path, "general/transform16");
+      const std::size_t na = a.channel_count, nb = b.channel_count;
+      for (std::size_t y = 0; y < 2; ++y) {
+        const auto* s = reinterpret_cast<const std::uint16_t*>(std::as_const(src).view().row(y));
+        const auto* d = reinterpret_cast<const std::uint16_t*>(std::as_const(dst).view().row(y));
+        std::vector<std::uint16_t> rgb(3 * w), want(3 * w);
+        for (std::size_t x = 0; x < w; ++x)
+          for (std::size_t c = 0; c < 3; ++c) rgb[3 * x + c] = s[na * x + c];
+        t.apply(std::span<const std::uint16_t>(rgb), std::span<std::uint16_t>(want));
+        for (std::size_t x = 0; x < w; ++x) {
+          for (std::size_t c = 0; c < 3; ++c) ASSERT_EQ(d[nb * x + c], want[3 * x + c]) << x;
+          if (nb == 4) {
+            ASSERT_EQ(d[nb * x + 3], na == 4 ? s[na * x + 3] : 65535) << x;
+          }
+        }
+      }
+    }
+}
+
+}  // namespace
+}  // namespace colourconv::fb::detail

@@ -52,7 +52,14 @@
 //                   tested for sRGB ↔ Adobe RGB, Display P3 and Rec.2020);
 //                   CMY/CMYK over the same space: the nearest code but within
 //                   float rounding of a tie (the model has exact ties)
-//   uint16 → uint16 within 1 code of round(65535·v)
+//   uint16 → uint16 RGB → RGB or XYZ exactly round(65535·v): the decoding
+//                   and the folded matrix in double, the code from the
+//                   encoding in double, checked against the thresholds
+//                   between codes in linear light (decode((k + ½)/65535))
+//                   with a bound of 2⁻⁴⁶·S on the error, else the double
+//                   Conversion (about 1 pixel in 10⁹); except into the camera
+//                   OETFs, whose gap makes decode() no inverse there: within
+//                   1 code, as before
 //   float → float   within 2e-6 absolute for values in 0–1 (float rounding
 //                   over a decode, a 3×3 product and an encode; for Lab,
 //                   2e-6 of its 0–100 scale); CMY/CMYK over the same RGB
@@ -140,6 +147,12 @@ class Transform {
   std::shared_ptr<const std::vector<float>> decode8_, decode16_;  // code → linear
   float noise_[9] = {};  // |matrix|·2⁻²⁰: the rows of the float error bound
   std::shared_ptr<const CodeThresholds> thresholds8_;  // RGB → RGB only
+  // 16-bit RGB → RGB or XYZ: the folded matrix in double, and tables built
+  // on first use (the decoding in double, the thresholds between codes).
+  double matrix_d_[9] = {};
+  struct SixteenBit;
+  std::shared_ptr<SixteenBit> sixteen_;
+  const SixteenBit& sixteen_bit() const;
 
   // The CMY/CMYK path: block by block, samples → RGB → samples.
   template <typename In, typename Out>
