@@ -54,20 +54,35 @@ rows=$(printf '%s\n' "$rows" | grep -E -- "$only" || true)
 names=$(printf '%s\n' "$rows" | awk -F'|' '{ print $3; if ($4 != "-") print $4; print $5 }' | sort -u)
 filter="^($(printf '%s\n' "$names" | sed 's/[][().*+?^$]/\\&/g' | paste -sd'|'))\$"
 csv=$(mktemp)
-trap 'rm -f "$csv"' EXIT
-"$binary" --benchmark_filter="$filter" --benchmark_repetitions="$runs" \
-  --benchmark_report_aggregates_only=true --benchmark_format=csv >"$csv" 2>/dev/null
+log=$(mktemp)
+trap 'rm -f "$csv" "$log"' EXIT
+if ! "$binary" --benchmark_filter="$filter" --benchmark_repetitions="$runs" \
+  --benchmark_report_aggregates_only=true --benchmark_format=console --benchmark_color=false \
+  >"$csv" 2>"$log"; then
+  cat "$log" >&2
+  echo "kernel-table: the benchmark binary failed" >&2
+  exit 1
+fi
 
 awk -F"|" -v csv="$csv" -v runs="$runs" '
   BEGIN {
-    # name_median → real time (ms) and bytes per second.
+    # Console lines "NAME_median  TIME UNIT  CPU UNIT  ITERATIONS  bytes_per_second=12.3G/s …"
+    # (the CSV reporter refuses runs whose counters differ): real time in ms
+    # and bytes per second. With one repetition there are no aggregates.
+    mult["k"] = 1e3; mult["M"] = 1e6; mult["G"] = 1e9; mult["T"] = 1e12
     while ((getline line < csv) > 0) {
-      if (line !~ /_median"?,/) continue
-      n = split(line, f, ",")
-      name = f[1]; gsub(/"/, "", name); sub(/_median$/, "", name)
-      t = f[3]; unit = f[5]
-      scale = unit == "ns" ? 1e-6 : unit == "us" ? 1e-3 : unit == "s" ? 1e3 : 1
-      ms[name] = t * scale; bps[name] = f[6]
+      n = split(line, f, /[ \t]+/)
+      if (n < 4 || f[3] !~ /^(ns|us|ms|s)$/) continue
+      name = f[1]
+      if (runs > 1) { if (name !~ /_median$/) continue; sub(/_median$/, "", name) }
+      scale = f[3] == "ns" ? 1e-6 : f[3] == "us" ? 1e-3 : f[3] == "s" ? 1e3 : 1
+      ms[name] = f[2] * scale
+      for (i = 4; i <= n; ++i)
+        if (f[i] ~ /^bytes_per_second=/) {
+          v = f[i]; sub(/^bytes_per_second=/, "", v); sub(/\/s$/, "", v)
+          u = substr(v, length(v), 1)
+          bps[name] = (u in mult) ? substr(v, 1, length(v) - 1) * mult[u] : v + 0
+        }
     }
     printf "| work | colourconv (best) | colourconv (fallback) | baseline | ratio best | ratio fallback | need |\n"
     printf "|---|---|---|---|---|---|---|\n"
