@@ -134,7 +134,7 @@ void transfer_colours(std::span<float> pixels, const TransferFunction& tf, bool 
   for (std::size_t i = 0; i + 4 <= pixels.size(); i += 4)
     for (std::size_t c = 0; c < 3; ++c) {
       const double v = pixels[i + c];
-      pixels[i + c] = static_cast<float>(decode ? tf.decode_pow_free(v) : tf.encode_pow_free(v));
+      pixels[i + c] = static_cast<float>(decode ? tf.decode(v) : tf.encode(v));
     }
 }
 

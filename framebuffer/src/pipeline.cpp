@@ -379,10 +379,10 @@ std::size_t Pipeline::Plan::float_row(const std::byte* in, std::byte* out, std::
         const std::array<double, 3>& k = luma_weights;
         for (std::size_t x = 0; x < w; ++x) {
           float* p = px + 4 * x;
-          const double Y = linear_luma ? tf.encode_pow_free(k[0] * tf.decode_pow_free(p[kR]) +
-                                                            k[1] * tf.decode_pow_free(p[kG]) +
-                                                            k[2] * tf.decode_pow_free(p[kB]))
-                                       : k[0] * p[kR] + k[1] * p[kG] + k[2] * p[kB];
+          const double Y = linear_luma
+                               ? tf.encode(k[0] * tf.decode(p[kR]) + k[1] * tf.decode(p[kG]) +
+                                           k[2] * tf.decode(p[kB]))
+                               : k[0] * p[kR] + k[1] * p[kG] + k[2] * p[kB];
           p[kR] = p[kG] = p[kB] = static_cast<float>(Y);
         }
         break;

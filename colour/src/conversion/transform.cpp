@@ -188,10 +188,10 @@ void to_target_RGB(Planes& p, std::size_t n, bool linear, const float* m,
   for (std::size_t i = 0; i < n; ++i) {
     float v[3] = {p.v[0][i], p.v[1][i], p.v[2][i]};
     if (!linear)
-      for (float& x : v) x = static_cast<float>(decode.decode_pow_free(x));
+      for (float& x : v) x = static_cast<float>(decode.decode(x));
     for (int k = 0; k < 3; ++k) {
       const float o = (m[3 * k] * v[0] + m[3 * k + 1] * v[1]) + m[3 * k + 2] * v[2];
-      p.v[k][i] = static_cast<float>(encode.encode_pow_free(o));
+      p.v[k][i] = static_cast<float>(encode.encode(o));
     }
   }
 }
@@ -526,7 +526,7 @@ void Transform::apply(std::span<const std::uint16_t> in,
         const double v = (m[3 * i] * r + m[3 * i + 1] * g) + m[3 * i + 2] * b;
         const double bound = 0x1p-46 * ((std::fabs(m[3 * i] * r) + std::fabs(m[3 * i + 1] * g)) +
                                         std::fabs(m[3 * i + 2] * b));
-        const std::uint16_t code = quantise<std::uint16_t>(encode_.encode_pow_free(v), 65535);
+        const std::uint16_t code = quantise<std::uint16_t>(encode_.encode(v), 65535);
         out[3 * p + static_cast<std::size_t>(i)] = code;
         near |= !(v - T[code] > bound) || !(T[code + 1] - v > bound);
       }
@@ -544,7 +544,7 @@ void Transform::apply(std::span<const std::uint16_t> in,
       for (int i = 0; i < 3; ++i) {
         const double v = (m[3 * i] * r + m[3 * i + 1] * g) + m[3 * i + 2] * b;
         out[3 * p + static_cast<std::size_t>(i)] =
-            quantise<std::uint16_t>(encode_.encode_pow_free(v), 65535);
+            quantise<std::uint16_t>(encode_.encode(v), 65535);
       }
     }
     return;
@@ -557,7 +557,7 @@ void Transform::finish(float r, float g, float b, float* out) const noexcept {
   float v[3];
   for (int i = 0; i < 3; ++i) v[i] = (m[3 * i] * r + m[3 * i + 1] * g) + m[3 * i + 2] * b;
   if (!to_lab_) {
-    for (int i = 0; i < 3; ++i) out[i] = static_cast<float>(encode_.encode_pow_free(v[i]));
+    for (int i = 0; i < 3; ++i) out[i] = static_cast<float>(encode_.encode(v[i]));
     return;
   }
   // CIELAB as models/lab.cpp, in float: f(t) = ∛t above (6/29)³, else

@@ -4,26 +4,11 @@
 
 #include <fmt/format.h>
 
-#include "colourconv/algebra/pow_free.hpp"
 #include "colourconv/models/lab.hpp"
 #include "detail/text.hpp"
 
 namespace colourconv {
 namespace {
-
-// The elementary functions each curve is written over: the C library's for
-// the double-precision path, pow_free.hpp's for the pixel paths
-// (TransferFunction::encode_pow_free). Each curve is written once, over M.
-struct Libm {
-  static double pow(double x, double y) noexcept { return std::pow(x, y); }
-  static double log(double x) noexcept { return std::log(x); }
-  static double exp(double x) noexcept { return std::exp(x); }
-};
-struct PowFree {
-  static double pow(double x, double y) noexcept { return fast_pow(x, y); }
-  static double log(double x) noexcept { return fast_log(x); }
-  static double exp(double x) noexcept { return fast_exp(x); }
-};
 
 // f applied to |x|, the sign put back: the mirrored extension.
 template <typename F>
@@ -37,15 +22,13 @@ constexpr double kBeta2020 = 0.018053968510807;
 
 // Rec.709/Rec.2020 camera OETF: 4.5 L below β, α L^0.45 − (α − 1) above. The
 // inverse switches at 4.5 β, the end of the linear segment.
-template <class M>
 double camera_OETF(double L, double alpha, double beta) noexcept {
   return mirrored(
-      L, [=](double a) { return a < beta ? 4.5 * a : alpha * M::pow(a, 0.45) - (alpha - 1); });
+      L, [=](double a) { return a < beta ? 4.5 * a : alpha * std::pow(a, 0.45) - (alpha - 1); });
 }
-template <class M>
 double camera_OETF_inverse(double E, double alpha, double beta) noexcept {
   return mirrored(E, [=](double a) {
-    return a < 4.5 * beta ? a / 4.5 : M::pow((a + (alpha - 1)) / alpha, 1 / 0.45);
+    return a < 4.5 * beta ? a / 4.5 : std::pow((a + (alpha - 1)) / alpha, 1 / 0.45);
   });
 }
 
@@ -81,101 +64,19 @@ constexpr Named kNames[] = {
 constexpr double kMinGamma = 0.1;
 constexpr double kMaxGamma = 10;
 
-template <class M>
-double sRGB_encode_over(double L) noexcept {
-  // 1.055 p − 0.055 written as 1.055 (p − 1) + 1, which is exactly 1 at p = 1
-  // (1.055 − 0.055 rounds to 1 − 2⁻⁵³ in double).
-  return mirrored(L, [](double a) {
-    return a <= 0.0031308 ? 12.92 * a : 1.055 * (M::pow(a, 1 / 2.4) - 1) + 1;
-  });
-}
-template <class M>
-double sRGB_decode_over(double V) noexcept {
-  return mirrored(
-      V, [](double a) { return a <= 0.04045 ? a / 12.92 : M::pow((a + 0.055) / 1.055, 2.4); });
-}
-template <class M>
-double gamma_encode_over(double L, double gamma) noexcept {
-  return mirrored(L, [=](double a) { return M::pow(a, 1 / gamma); });
-}
-template <class M>
-double gamma_decode_over(double V, double gamma) noexcept {
-  return mirrored(V, [=](double a) { return M::pow(a, gamma); });
-}
-template <class M>
-double ProPhoto_encode_over(double L) noexcept {
-  return mirrored(L, [](double a) { return a < 1.0 / 512 ? 16 * a : M::pow(a, 1 / 1.8); });
-}
-template <class M>
-double ProPhoto_decode_over(double V) noexcept {
-  return mirrored(V, [](double a) { return a < 16.0 / 512 ? a / 16 : M::pow(a, 1.8); });
-}
-template <class M>
-double PQ_encode_over(double Y) noexcept {
-  return mirrored(Y, [](double a) {
-    const double p = M::pow(a, kPQ_m1);
-    return M::pow((kPQ_c1 + kPQ_c2 * p) / (1 + kPQ_c3 * p), kPQ_m2);
-  });
-}
-template <class M>
-double PQ_decode_over(double N) noexcept {
-  return mirrored(N, [](double a) {
-    const double V = M::pow(a, 1 / kPQ_m2);
-    return M::pow(std::max(V - kPQ_c1, 0.0) / (kPQ_c2 - kPQ_c3 * V), 1 / kPQ_m1);
-  });
-}
-template <class M>
-double HLG_OETF_over(double E) noexcept {
-  return mirrored(E, [](double a) {
-    return a <= 1.0 / 12 ? std::sqrt(3 * a) : kHLG_a * M::log(12 * a - kHLG_b) + kHLG_c;
-  });
-}
-template <class M>
-double HLG_OETF_inverse_over(double V) noexcept {
-  return mirrored(V, [](double a) {
-    return a <= 0.5 ? a * a / 3 : (M::exp((a - kHLG_c) / kHLG_a) + kHLG_b) / 12;
-  });
-}
-
-// The curve of `kind` over M, from linear (Encode) or to it.
-template <class M, bool Encode>
-double evaluate(TransferKind kind, double gamma, double x) noexcept {
-  switch (kind) {
-    case TransferKind::linear:
-      return x;
-    case TransferKind::sRGB:
-      return Encode ? sRGB_encode_over<M>(x) : sRGB_decode_over<M>(x);
-    case TransferKind::BT1886:
-      return Encode ? gamma_encode_over<M>(x, 2.4) : gamma_decode_over<M>(x, 2.4);
-    case TransferKind::rec709_OETF:
-      return Encode ? camera_OETF<M>(x, 1.099, 0.018) : camera_OETF_inverse<M>(x, 1.099, 0.018);
-    case TransferKind::rec2020_OETF:
-      return Encode ? camera_OETF<M>(x, kAlpha2020, kBeta2020)
-                    : camera_OETF_inverse<M>(x, kAlpha2020, kBeta2020);
-    case TransferKind::gamma:
-      return Encode ? gamma_encode_over<M>(x, gamma) : gamma_decode_over<M>(x, gamma);
-    case TransferKind::adobe_RGB:
-      return Encode ? gamma_encode_over<M>(x, 563.0 / 256.0)
-                    : gamma_decode_over<M>(x, 563.0 / 256.0);
-    case TransferKind::ProPhoto:
-      return Encode ? ProPhoto_encode_over<M>(x) : ProPhoto_decode_over<M>(x);
-    case TransferKind::Lstar:
-      return Encode ? Lstar_encode(x) : Lstar_decode(x);
-    case TransferKind::PQ:
-      return Encode ? PQ_encode_over<M>(x) : PQ_decode_over<M>(x);
-    case TransferKind::HLG:
-      return Encode ? HLG_OETF_over<M>(x) : HLG_OETF_inverse_over<M>(x);
-  }
-  return x;
-}
-
 }  // namespace
 
 double sRGB_encode(double L) noexcept {
-  return sRGB_encode_over<Libm>(L);
+  // 1.055 p − 0.055 written as 1.055 (p − 1) + 1, which is exactly 1 at p = 1
+  // (1.055 − 0.055 rounds to 1 − 2⁻⁵³ in double).
+  return mirrored(L, [](double a) {
+    return a <= 0.0031308 ? 12.92 * a : 1.055 * (std::pow(a, 1 / 2.4) - 1) + 1;
+  });
 }
+
 double sRGB_decode(double V) noexcept {
-  return sRGB_decode_over<Libm>(V);
+  return mirrored(
+      V, [](double a) { return a <= 0.04045 ? a / 12.92 : std::pow((a + 0.055) / 1.055, 2.4); });
 }
 
 double BT1886_encode(double L) noexcept {
@@ -186,23 +87,23 @@ double BT1886_decode(double V) noexcept {
 }
 
 double rec709_OETF(double L) noexcept {
-  return camera_OETF<Libm>(L, 1.099, 0.018);
+  return camera_OETF(L, 1.099, 0.018);
 }
 double rec709_OETF_inverse(double E) noexcept {
-  return camera_OETF_inverse<Libm>(E, 1.099, 0.018);
+  return camera_OETF_inverse(E, 1.099, 0.018);
 }
 double rec2020_OETF(double L) noexcept {
-  return camera_OETF<Libm>(L, kAlpha2020, kBeta2020);
+  return camera_OETF(L, kAlpha2020, kBeta2020);
 }
 double rec2020_OETF_inverse(double E) noexcept {
-  return camera_OETF_inverse<Libm>(E, kAlpha2020, kBeta2020);
+  return camera_OETF_inverse(E, kAlpha2020, kBeta2020);
 }
 
 double gamma_encode(double L, double gamma) noexcept {
-  return gamma_encode_over<Libm>(L, gamma);
+  return mirrored(L, [=](double a) { return std::pow(a, 1 / gamma); });
 }
 double gamma_decode(double V, double gamma) noexcept {
-  return gamma_decode_over<Libm>(V, gamma);
+  return mirrored(V, [=](double a) { return std::pow(a, gamma); });
 }
 
 double adobe_RGB_encode(double L) noexcept {
@@ -213,10 +114,10 @@ double adobe_RGB_decode(double V) noexcept {
 }
 
 double ProPhoto_encode(double L) noexcept {
-  return ProPhoto_encode_over<Libm>(L);
+  return mirrored(L, [](double a) { return a < 1.0 / 512 ? 16 * a : std::pow(a, 1 / 1.8); });
 }
 double ProPhoto_decode(double V) noexcept {
-  return ProPhoto_decode_over<Libm>(V);
+  return mirrored(V, [](double a) { return a < 16.0 / 512 ? a / 16 : std::pow(a, 1.8); });
 }
 
 double Lstar_encode(double Y) noexcept {
@@ -227,30 +128,83 @@ double Lstar_decode(double V) noexcept {
 }
 
 double PQ_encode(double Y) noexcept {
-  return PQ_encode_over<Libm>(Y);
+  return mirrored(Y, [](double a) {
+    const double p = std::pow(a, kPQ_m1);
+    return std::pow((kPQ_c1 + kPQ_c2 * p) / (1 + kPQ_c3 * p), kPQ_m2);
+  });
 }
 double PQ_decode(double N) noexcept {
-  return PQ_decode_over<Libm>(N);
+  return mirrored(N, [](double a) {
+    const double V = std::pow(a, 1 / kPQ_m2);
+    return std::pow(std::max(V - kPQ_c1, 0.0) / (kPQ_c2 - kPQ_c3 * V), 1 / kPQ_m1);
+  });
 }
 
 double HLG_OETF(double E) noexcept {
-  return HLG_OETF_over<Libm>(E);
+  return mirrored(E, [](double a) {
+    return a <= 1.0 / 12 ? std::sqrt(3 * a) : kHLG_a * std::log(12 * a - kHLG_b) + kHLG_c;
+  });
 }
 double HLG_OETF_inverse(double V) noexcept {
-  return HLG_OETF_inverse_over<Libm>(V);
+  return mirrored(V, [](double a) {
+    return a <= 0.5 ? a * a / 3 : (std::exp((a - kHLG_c) / kHLG_a) + kHLG_b) / 12;
+  });
 }
 
 double TransferFunction::encode(double x) const noexcept {
-  return evaluate<Libm, true>(kind_, gamma_, x);
+  switch (kind_) {
+    case TransferKind::linear:
+      return x;
+    case TransferKind::sRGB:
+      return sRGB_encode(x);
+    case TransferKind::BT1886:
+      return BT1886_encode(x);
+    case TransferKind::rec709_OETF:
+      return rec709_OETF(x);
+    case TransferKind::rec2020_OETF:
+      return rec2020_OETF(x);
+    case TransferKind::gamma:
+      return gamma_encode(x, gamma_);
+    case TransferKind::adobe_RGB:
+      return adobe_RGB_encode(x);
+    case TransferKind::ProPhoto:
+      return ProPhoto_encode(x);
+    case TransferKind::Lstar:
+      return Lstar_encode(x);
+    case TransferKind::PQ:
+      return PQ_encode(x);
+    case TransferKind::HLG:
+      return HLG_OETF(x);
+  }
+  return x;
 }
+
 double TransferFunction::decode(double x) const noexcept {
-  return evaluate<Libm, false>(kind_, gamma_, x);
-}
-double TransferFunction::encode_pow_free(double x) const noexcept {
-  return evaluate<PowFree, true>(kind_, gamma_, x);
-}
-double TransferFunction::decode_pow_free(double x) const noexcept {
-  return evaluate<PowFree, false>(kind_, gamma_, x);
+  switch (kind_) {
+    case TransferKind::linear:
+      return x;
+    case TransferKind::sRGB:
+      return sRGB_decode(x);
+    case TransferKind::BT1886:
+      return BT1886_decode(x);
+    case TransferKind::rec709_OETF:
+      return rec709_OETF_inverse(x);
+    case TransferKind::rec2020_OETF:
+      return rec2020_OETF_inverse(x);
+    case TransferKind::gamma:
+      return gamma_decode(x, gamma_);
+    case TransferKind::adobe_RGB:
+      return adobe_RGB_decode(x);
+    case TransferKind::ProPhoto:
+      return ProPhoto_decode(x);
+    case TransferKind::Lstar:
+      return Lstar_decode(x);
+    case TransferKind::PQ:
+      return PQ_decode(x);
+    case TransferKind::HLG:
+      return HLG_OETF_inverse(x);
+  }
+  return x;
 }
 
 std::string TransferFunction::name() const {

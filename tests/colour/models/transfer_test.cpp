@@ -8,8 +8,6 @@
 
 #include <cmath>
 #include <iomanip>
-#include <string>
-#include <vector>
 
 #include "tolerances.hpp"
 
@@ -182,38 +180,6 @@ TEST(TransferFunctions, ByName) {
   for (const std::string& name : TransferFunction::names()) {
     if (name == "gamma:G") continue;
     EXPECT_EQ(TransferFunction::by_name(name)->name(), name);
-  }
-}
-
-// The pow-free forms against the C library's, every curve both ways, over
-// 2²⁰ points spread geometrically from 2⁻³⁰ to 1 and 2²⁰ evenly over 0–1
-// (and their negatives, mirrored): within 2⁻⁴² relative (transfer.hpp),
-// except PQ's decoding near black, where V − c₁ cancels and amplifies any
-// error in V = N^(1/m₂) (the C library's as much as ours): 2⁻²⁸ there,
-// still far inside a float's 2⁻²⁴.
-TEST(TransferFunctions, PowFreeFormsAgreeWithTheLibrarys) {
-  std::vector<TransferFunction> curves;
-  for (const std::string& name : TransferFunction::names())
-    if (name != "gamma:G") curves.push_back(*TransferFunction::by_name(name));
-  curves.push_back(TransferFunction::pure_gamma(0.1));
-  curves.push_back(TransferFunction::pure_gamma(2.2));
-  curves.push_back(TransferFunction::pure_gamma(10));
-  std::vector<double> x;
-  for (int i = 0; i < (1 << 20); ++i) {
-    x.push_back(std::exp2(-30.0 * i / (1 << 20)));
-    x.push_back((i + 0.5) / (1 << 20));
-  }
-  for (const TransferFunction& t : curves) {
-    double worst = 0;
-    for (double v : x)
-      for (double s : {v, -v}) {
-        const double e = t.encode(s), d = t.decode(s);
-        if (e != 0) worst = std::max(worst, std::fabs(t.encode_pow_free(s) - e) / std::fabs(e));
-        if (d != 0) worst = std::max(worst, std::fabs(t.decode_pow_free(s) - d) / std::fabs(d));
-      }
-    EXPECT_LE(worst, t.kind() == TransferKind::PQ ? 0x1p-28 : 0x1p-42) << t.name();
-    EXPECT_NEAR(t.encode_pow_free(0), t.encode(0), 0x1p-60) << t.name();  // PQ's is c₁^m₂
-    EXPECT_EQ(t.encode_pow_free(1), t.encode(1)) << t.name();
   }
 }
 

@@ -104,9 +104,7 @@ class Transform {
   // and apply_decoded() on those values writes what apply(float) writes —
   // bit for bit. Only for the folded matrix path (matrix_path()).
   bool matrix_path() const noexcept { return compiled_ && !device_; }
-  float decode_sample(float v) const noexcept {
-    return static_cast<float>(decode_.decode_pow_free(v));
-  }
+  float decode_sample(float v) const noexcept { return static_cast<float>(decode_.decode(v)); }
   void apply_decoded(std::span<const float> linear, std::span<float> out) const noexcept;
 
   // What apply(uint8 → uint8) computes for RGB → RGB, for vector kernels

@@ -91,12 +91,6 @@ class TransferFunction {
 
   double encode(double linear) const noexcept;
   double decode(double encoded) const noexcept;
-  // The same formulas over pow_free.hpp's x^y, e^y and ln x instead of the
-  // C library's: for pixel loops. Within 2⁻⁴² relative of encode() and
-  // decode() over 0–1 (2⁻²⁸ for PQ's decoding near black, where the formula
-  // cancels), far inside float's 2⁻²⁴ (tests/colour/models/transfer_test.cpp).
-  double encode_pow_free(double linear) const noexcept;
-  double decode_pow_free(double encoded) const noexcept;
 
   TransferKind kind() const noexcept { return kind_; }
   double gamma() const noexcept { return gamma_; }
