@@ -46,6 +46,8 @@ std::optional<CodeThresholds> CodeThresholds::make(const TransferFunction& encod
   // The fixed-point threshold of cell 0 is off by at most first·2⁻²² for
   // values below `first` (transform.cpp states the whole bound).
   t.floor_noise_ = std::ldexp(t.first_, -21);
+  t.lowest_ = static_cast<float>(T[0] * (1 - 0x1p-22));
+  t.highest_ = static_cast<float>(T[254] * (1 + 0x1p-22));
   const std::uint32_t octaves = static_cast<std::uint32_t>(-first_exponent);
 
   // The cells at 2^m per octave, for the smallest m that leaves none

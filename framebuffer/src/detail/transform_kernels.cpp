@@ -124,6 +124,7 @@ void Transform8Rows(const Transform& t, const std::byte* src_bytes, std::byte* d
   const VF fraction_unit = hn::Set(df, CodeThresholds::kFractionUnit);
   const VF floor_noise = hn::Set(df, cells.floor_noise());
   const VF margin = hn::Set(df, cells.margin());
+  const VF lowest = hn::Set(df, cells.lowest()), highest = hn::Set(df, cells.highest());
   const int shift = cells.shift();
   const float* HWY_RESTRICT m = plan.matrix;
   const float* HWY_RESTRICT e = plan.noise;
@@ -146,8 +147,11 @@ void Transform8Rows(const Transform& t, const std::byte* src_bytes, std::byte* d
         a, hn::Mul(hn::ConvertTo(df, hn::BitCast(di, hn::And(w, fraction_mask))), fraction_unit));
     const auto above = hn::Ge(c, threshold);
     const VF bound = hn::Add(noise, floor_noise);
-    near = hn::Or(near, hn::Le(hn::Abs(hn::Sub(c, threshold)), bound));
-    near = hn::Or(near, hn::Gt(bound, hn::Mul(a, margin)));
+    const auto clear =
+        hn::Or(hn::Lt(hn::Add(c, bound), lowest), hn::Gt(hn::Sub(c, bound), highest));
+    const auto unsure =
+        hn::Or(hn::Le(hn::Abs(hn::Sub(c, threshold)), bound), hn::Gt(bound, hn::Mul(a, margin)));
+    near = hn::Or(near, hn::AndNot(clear, unsure));
     if constexpr (Undecided) near = hn::Or(near, hn::RebindMask(df, hn::TestBit(w, undecided)));
     const VI code = hn::BitCast(di, hn::ShiftRight<CodeThresholds::kCodeShift>(w));
     return hn::Sub(code, hn::VecFromMask(di, hn::RebindMask(di, above)));

@@ -19,7 +19,10 @@
 // (T = a·f·2⁻²², so T ∈ [0, 2a); a threshold farther up is stored as the
 // largest such f, which no value in the cell reaches). Then
 //   code = c + (v ≥ T), exact unless |v − T| ≤ noise or noise > a·2⁻ᵐ,
-// where the caller falls back to the double path. A margin in proportion to
+// where the caller falls back to the double path — unless the whole interval
+// v ± noise lies below T₀ or above T₂₅₄ (code 0 or 255 whatever the cell:
+// colours out of the target's gamut, clamped, with a large noise). A margin
+// in proportion to
 // the cell, not one noise bound for every value, keeps dark colours (whose
 // noise is as small as they are) decided by the cells even where the codes
 // are denser than the noise of bright ones. A cell that holds two
@@ -62,8 +65,9 @@ class CodeThresholds {
     const float t = a * (static_cast<float>(w & kFractionMask) * kFractionUnit);
     const float distance = v < t ? t - v : v - t;
     const float bound = noise + floor_noise_;
+    const bool clear = v + bound < lowest_ || v - bound > highest_;
     return {(w >> kCodeShift) + (v >= t ? 1u : 0u),
-            distance <= bound || bound > a * margin_ || (w & kUndecided) != 0};
+            (w & kUndecided) != 0 || (!clear && (distance <= bound || bound > a * margin_))};
   }
   std::uint32_t cell(float v) const noexcept {
     const float key = v > first_ ? v : first_;
@@ -82,6 +86,10 @@ class CodeThresholds {
   // The absolute noise decide() adds for the fixed-point threshold of the
   // cell below `first` (whose values may lie below a).
   float floor_noise() const noexcept { return floor_noise_; }
+  // T₀ and T₂₅₄ as floats moved 2⁻²² outward: v + noise below the first, or
+  // v − noise above the second, decides code 0 or 255 (rounding included).
+  float lowest() const noexcept { return lowest_; }
+  float highest() const noexcept { return highest_; }
   // T_k, for k = 0–254.
   double threshold(int k) const noexcept { return thresholds_[static_cast<std::size_t>(k)]; }
   std::size_t undecided_cells() const noexcept { return undecided_; }
@@ -95,6 +103,7 @@ class CodeThresholds {
   float margin_ = 0;
   std::uint32_t last_cell_ = 0;
   float floor_noise_ = 0;
+  float lowest_ = 0, highest_ = 0;
   std::size_t undecided_ = 0;
   std::vector<std::uint32_t> cells_;
 };
