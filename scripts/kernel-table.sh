@@ -36,6 +36,7 @@ rows=$(cat <<'EOF'
 8-bit sRGB → 8-bit Adobe RGB|time|convert_8bit/sRGB_to_AdobeRGB|convert_8bit/sRGB_to_AdobeRGB_scalar|lcms2_8bit/sRGB_to_AdobeRGB|≥ 8×
 8-bit sRGB → 8-bit Display P3|time|convert_8bit/sRGB_to_DisplayP3|convert_8bit/sRGB_to_DisplayP3_scalar|lcms2_8bit/sRGB_to_DisplayP3|≥ 8×
 8-bit sRGB → 8-bit Rec.2020|time|convert_8bit/sRGB_to_Rec2020|convert_8bit/sRGB_to_Rec2020_scalar|lcms2_8bit/sRGB_to_Rec2020|≥ 8×
+8-bit Display P3 → 8-bit sRGB|time|convert_8bit/DisplayP3_to_sRGB|convert_8bit/DisplayP3_to_sRGB_scalar|lcms2_8bit/DisplayP3_to_sRGB|—
 16-bit sRGB → 16-bit Adobe RGB|time|convert_16bit/sRGB_to_AdobeRGB|convert_16bit/sRGB_to_AdobeRGB_scalar|BM_lcms2_16bit_sRGB_to_AdobeRGB|≥ 4×
 8-bit sRGB → float CIELAB D50|time|BM_colourconv_sRGB8_to_Lab_float|-|BM_lcms2_sRGB8_to_Lab_float|≥ 30×
 float sRGB → XYZ|time|BM_colourconv_sRGB_float_to_XYZ|-|BM_OCIO_sRGB_float_to_XYZ|≥ 5×

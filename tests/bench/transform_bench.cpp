@@ -235,6 +235,11 @@ BENCHMARK_CAPTURE(convert_8bit, sRGB_to_Rec2020, "srgb", "rec2020", fb::SimdLeve
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(convert_8bit, sRGB_to_Rec2020_scalar, "srgb", "rec2020", fb::SimdLevel::Scalar)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(convert_8bit, DisplayP3_to_sRGB, "display-p3", "srgb", fb::SimdLevel::Best)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(convert_8bit, DisplayP3_to_sRGB_scalar, "display-p3", "srgb",
+                  fb::SimdLevel::Scalar)
+    ->Unit(benchmark::kMillisecond);
 
 cmsHPROFILE rgb_profile(const cmsCIExyYTRIPLE& primaries, cmsToneCurve* curve) {
   cmsCIExyY white{0.3127, 0.3290, 1};
@@ -252,6 +257,7 @@ cmsToneCurve* srgb_curve() {
 }
 
 cmsHPROFILE profile_named(const std::string& name) {
+  if (name == "srgb") return cmsCreate_sRGBProfile();
   if (name == "adobe-rgb") return adobe_rgb_profile();
   if (name == "display-p3")
     return rgb_profile({{0.680, 0.320, 1}, {0.265, 0.690, 1}, {0.150, 0.060, 1}}, srgb_curve());
@@ -260,11 +266,11 @@ cmsHPROFILE profile_named(const std::string& name) {
                      cmsBuildGamma(nullptr, 2.4));
 }
 
-void lcms2_8bit(benchmark::State& state, const char* to) {
-  cmsHPROFILE srgb = cmsCreate_sRGBProfile();
+void lcms2_8bit(benchmark::State& state, const char* from, const char* to) {
+  cmsHPROFILE source = profile_named(from);
   cmsHPROFILE target = profile_named(to);
   cmsHTRANSFORM x =
-      cmsCreateTransform(srgb, TYPE_RGB_8, target, TYPE_RGB_8, INTENT_RELATIVE_COLORIMETRIC, 0);
+      cmsCreateTransform(source, TYPE_RGB_8, target, TYPE_RGB_8, INTENT_RELATIVE_COLORIMETRIC, 0);
   const std::vector<std::uint8_t> in = random_bytes(3 * kSide * kSide);
   std::vector<std::uint8_t> out(3 * kSide * kSide);
   for (auto _ : state) {
@@ -273,10 +279,10 @@ void lcms2_8bit(benchmark::State& state, const char* to) {
   }
   cmsDeleteTransform(x);
   cmsCloseProfile(target);
-  cmsCloseProfile(srgb);
+  cmsCloseProfile(source);
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kSide * kSide));
 }
-BENCHMARK_CAPTURE(lcms2_8bit, sRGB_to_AdobeRGB, "adobe-rgb")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(lcms2_8bit, sRGB_to_AdobeRGB, "srgb", "adobe-rgb")->Unit(benchmark::kMillisecond);
 
 // 16-bit sRGB → 16-bit Adobe RGB, RGB161616 images, beside lcms2's TYPE_RGB_16.
 void convert_16bit(benchmark::State& state, fb::SimdLevel level) {
@@ -316,8 +322,12 @@ void BM_lcms2_16bit_sRGB_to_AdobeRGB(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kSide * kSide));
 }
 BENCHMARK(BM_lcms2_16bit_sRGB_to_AdobeRGB)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(lcms2_8bit, sRGB_to_DisplayP3, "display-p3")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(lcms2_8bit, sRGB_to_Rec2020, "rec2020")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(lcms2_8bit, sRGB_to_DisplayP3, "srgb", "display-p3")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(lcms2_8bit, sRGB_to_Rec2020, "srgb", "rec2020")->Unit(benchmark::kMillisecond);
+// Wide to narrow, where out-of-gamut colours clamp: a Display P3 image shown on sRGB.
+BENCHMARK_CAPTURE(lcms2_8bit, DisplayP3_to_sRGB, "display-p3", "srgb")
+    ->Unit(benchmark::kMillisecond);
 
 // --- RGB → CMYK ----------------------------------------------------------------
 
