@@ -8,7 +8,7 @@
 // 8-bit RGB is correctly rounded: each output code is decided from the float
 // value by the encoding's thresholds in linear light (code_thresholds.hpp)
 // with a bound on the float's error, and the rare sample that lies within
-// that bound of a threshold (about 2 in 10⁴ pixels) is computed again by the
+// that bound of a threshold (2–6 in 10⁴ of all 8-bit colours) is computed again by the
 // double-precision Conversion. The bound: the decoded samples and the folded
 // matrix are float roundings of the double values (2⁻²⁴ relative each), the
 // three products and two sums add a rounding each, and the fixed-point
