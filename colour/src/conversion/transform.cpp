@@ -332,9 +332,8 @@ bool round_trip_is_identity(const RgbSpace& a, const RgbSpace& b) noexcept {
 struct Transform::SixteenBit {
   std::once_flag once;
   std::vector<double> decode;  // code → linear
-  // thresholds[k] is T_{k−1}, the linear value between codes k − 1 and k,
-  // for k = 1–65535; thresholds[0] = −∞ and thresholds[65536] = +∞.
-  std::vector<double> thresholds;
+  // The linear values between codes 0 and 1 and between 65534 and 65535.
+  double lowest = 0, highest = 0;
 };
 
 const Transform::SixteenBit& Transform::sixteen_bit() const {
@@ -342,14 +341,40 @@ const Transform::SixteenBit& Transform::sixteen_bit() const {
   std::call_once(s.once, [&] {
     s.decode.resize(65536);
     for (std::size_t i = 0; i < 65536; ++i) s.decode[i] = decode_.decode(i / 65535.0);
-    s.thresholds.resize(65537);
-    s.thresholds[0] = -std::numeric_limits<double>::infinity();
-    s.thresholds[65536] = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 1; k < 65536; ++k)
-      s.thresholds[k] = encode_.decode((static_cast<double>(k) - 0.5) / 65535.0);
+    s.lowest = encode_.decode(0.5 / 65535);
+    s.highest = encode_.decode(65534.5 / 65535);
   });
   return s;
 }
+
+namespace {
+
+// An upper bound of the encoding's elasticity V·E′(V)/E(V) over (0, 1]: how
+// far a relative error in V can move E, relatively. Powers V^(1/γ) have
+// 1/γ; a linear segment 1. sRGB above its segment, (1.055/2.4)·p/(1.055p −
+// 0.055) with p = V^(1/2.4), is below 1 and falls from 0.99 at the break;
+// L* above its segment, (116/3)·c/(116c − 16) with c = ∛V, is 1 at the break
+// and falls; HLG's square root has ½ and its logarithm 12aV/((12V − b)·E),
+// ½ at the break and falling; PQ's is m₁m₂·(c₂p/(c₁ + c₂p) − c₃p/(1 + c₃p))
+// with p = V^m₁, below m₁m₂.
+double elasticity_bound(const TransferFunction& t) noexcept {
+  switch (t.kind()) {
+    case TransferKind::BT1886:
+      return 1 / 2.4;
+    case TransferKind::gamma:
+      return std::max(1.0, 1 / t.gamma());
+    case TransferKind::adobe_RGB:
+      return 256.0 / 563.0;
+    case TransferKind::PQ:
+      return 2610.0 / 16384.0 * (2523.0 / 4096.0 * 128.0);
+    case TransferKind::HLG:
+      return 0.5;
+    default:  // linear, sRGB, ProPhoto, L*, and the camera OETFs' segments
+      return 1;
+  }
+}
+
+}  // namespace
 
 Result<Transform> Transform::make(const ColourSpace& from, const ColourSpace& to,
                                   const ConversionOptions& options) {
@@ -413,7 +438,10 @@ Result<Transform> Transform::make(const ColourSpace& from, const ColourSpace& to
     t.decode16_ = decode_table(t.decode_, 65536);
     if (t.to_rgb_) {
       // The error bound of transform.hpp, row by row.
-      for (int i = 0; i < 9; ++i) t.noise_[i] = std::fabs(t.matrix_[i]) * 0x1p-20f;
+      // And 2⁻⁴⁰ of each decoded sample: the double path's own rounding,
+      // through the unfolded matrices (entries up to about 3), is a few
+      // 2⁻⁵³ of the pixel, not of S, which cancellation can make tiny.
+      for (int i = 0; i < 9; ++i) t.noise_[i] = std::fabs(t.matrix_[i]) * 0x1p-20f + 0x1p-40f;
       if (std::optional<CodeThresholds> c = CodeThresholds::make(t.encode_))
         t.thresholds8_ = std::make_shared<const CodeThresholds>(std::move(*c));
     }
@@ -513,24 +541,39 @@ void Transform::apply(std::span<const std::uint16_t> in,
   const std::size_t nin = conversion_.from().channels(), nout = conversion_.to().channels();
   const std::size_t pixels = std::min(in.size() / nin, out.size() / nout);
   if (sixteen_) {
-    // transform.hpp: the code of the double value, unless a threshold lies
-    // within the error bound, 2⁻⁴⁶·S (S = |m₀|x₀ + |m₁|x₁ + |m₂|x₂; the
-    // double sums are within a few 2⁻⁵³·S, the thresholds within a few
-    // 2⁻⁵³ of T ≤ S where they are compared).
+    // transform.hpp: the code of the double value v, which is within
+    // 2⁻⁴⁶·S + 2⁻⁴⁴·(x₀ + x₁ + x₂) of the double path's V (S = |m₀|x₀ +
+    // |m₁|x₁ + |m₂|x₂: the folded sums are within a few 2⁻⁵³·S, and the
+    // double path's own, through two matrices, within a few 2⁻⁵³ of the
+    // pixel, which cancellation can make much larger than S). Code 0 or 65535 where v ± that bound
+    // lies beyond the first or last threshold; else round(65535·E(v)),
+    // unless 65535·E(v) lies within twice the largest move the bound can
+    // make, 65535·E·K·bound/(v − bound) by the elasticity bound K, of a
+    // half code: there the double Conversion decides.
     const SixteenBit& s = sixteen_bit();
     const double* d = s.decode.data();
-    const double* T = s.thresholds.data();
     const double* m = matrix_d_;
+    const double K = elasticity_bound(encode_);
     for (std::size_t p = 0; p < pixels; ++p) {
       const double r = d[in[3 * p]], g = d[in[3 * p + 1]], b = d[in[3 * p + 2]];
       bool near = false;
       for (int i = 0; i < 3; ++i) {
         const double v = (m[3 * i] * r + m[3 * i + 1] * g) + m[3 * i + 2] * b;
         const double bound = 0x1p-46 * ((std::fabs(m[3 * i] * r) + std::fabs(m[3 * i + 1] * g)) +
-                                        std::fabs(m[3 * i + 2] * b));
-        const std::uint16_t code = quantise<std::uint16_t>(encode_.encode(v), 65535);
+                                        std::fabs(m[3 * i + 2] * b)) +
+                             0x1p-44 * ((r + g) + b);
+        std::uint16_t code = 0;
+        if (v + bound < s.lowest) {
+          code = 0;
+        } else if (v - bound > s.highest) {
+          code = 65535;
+        } else {
+          const double e = encode_.encode(v), y = 65535 * e;
+          code = quantise<std::uint16_t>(e, 65535);
+          const double move = 2 * (y * K * bound / (v - bound)) + 0x1p-30;
+          near |= !(v > 2 * bound) || !(std::fabs(y - std::floor(y) - 0.5) > move);
+        }
         out[3 * p + static_cast<std::size_t>(i)] = code;
-        near |= !(v - T[code] > bound) || !(T[code + 1] - v > bound);
       }
       if (near)
         per_pixel(conversion_, in.subspan(3 * p, 3), out.subspan(3 * p, 3), 1, 65535.0, 65535);

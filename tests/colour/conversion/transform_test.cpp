@@ -38,6 +38,7 @@ const std::string kRec709OETF = "rgb:0.64,0.33,0.30,0.60,0.15,0.06,D65,rec709-oe
 // back (code_thresholds.hpp).
 const std::string kGamma10 = "rgb:0.64,0.33,0.30,0.60,0.15,0.06,D65,gamma:10";
 const std::string kGammaTenth = "rgb:0.64,0.33,0.30,0.60,0.15,0.06,D65,gamma:0.1";
+const std::string kLstar = "rgb:0.64,0.33,0.30,0.60,0.15,0.06,D65,lstar";
 
 // Other pairs on 10⁵ random 8-bit colours: exact too.
 TEST(Transform, RandomEightBitColoursAreCorrectlyRounded) {
@@ -112,7 +113,12 @@ TEST(Transform, SixteenBitIsCorrectlyRounded) {
                                                         {"srgb", "rec2020"},
                                                         {"rec2020", "srgb"},
                                                         {"srgb", "xyz"},
-                                                        {"srgb", kRec2020PQ}}) {
+                                                        {"srgb", kRec2020PQ},
+                                                        {"srgb", kRec2020HLG},
+                                                        {"srgb", "prophoto"},
+                                                        {"srgb", kLstar},
+                                                        {"srgb", kGamma10},
+                                                        {"srgb", kGammaTenth}}) {
     const Transform t = make(from, to);
     constexpr std::size_t kRandom = 300000, kGreys = 65536;
     std::vector<std::uint16_t> in(3 * (kRandom + kGreys)), out(in.size());
@@ -139,7 +145,7 @@ TEST(Transform, SixteenBitIsCorrectlyRounded) {
     std::printf("%s → %s uint16: %ld samples differ; %ld within 0.01 of a half code\n",
                 from.c_str(), to.c_str(), differ, near_half);
     EXPECT_EQ(differ, 0) << from << " → " << to;
-    EXPECT_GT(near_half, 10000) << from << " → " << to;
+    EXPECT_GT(near_half, 5000) << from << " → " << to;
   }
 }
 

@@ -15,7 +15,10 @@
 // threshold is within 3·2⁻²⁴ of T; all are relative to
 // S = |m₀|x₀ + |m₁|x₁ + |m₂|x₂ (a row of the matrix against the decoded
 // pixel), so that |v − V| + |T' − T| ≤ 8·2⁻²⁴·S, and the kernel asks the
-// double path within 2⁻²⁰·S, twice that.
+// double path within 2⁻²⁰·S, twice that — plus 2⁻⁴⁰ of the pixel's samples
+// for the double path's own rounding, which is relative to the pixel, not to
+// S (a colour whose channel cancels to nearly 0 between spaces of the same
+// primaries).
 //
 // CMY and CMYK (models/cmyk.hpp) are compiled too: RGB (any space) → CMY or
 // CMYK, CMY or CMYK → RGB, and CMY/CMYK → CMY/CMYK. They are over the
@@ -54,12 +57,12 @@
 //                   float rounding of a tie (the model has exact ties)
 //   uint16 → uint16 RGB → RGB or XYZ exactly round(65535·v): the decoding
 //                   and the folded matrix in double, the code from the
-//                   encoding in double, checked against the thresholds
-//                   between codes in linear light (decode((k + ½)/65535))
-//                   with a bound of 2⁻⁴⁶·S on the error, else the double
-//                   Conversion (about 1 pixel in 10⁹); except into the camera
-//                   OETFs, whose gap makes decode() no inverse there: within
-//                   1 code, as before
+//                   encoding in double where a bound on its error (2⁻⁴⁶·S +
+//                   2⁻⁴⁴ of the pixel in linear light, through a bound on the
+//                   curve's elasticity)
+//                   cannot cross a half code, else the double Conversion;
+//                   except into the camera OETFs, whose gap makes decode()
+//                   no inverse there: within 1 code
 //   float → float   within 2e-6 absolute for values in 0–1 (float rounding
 //                   over a decode, a 3×3 product and an encode; for Lab,
 //                   2e-6 of its 0–100 scale); CMY/CMYK over the same RGB
@@ -147,8 +150,8 @@ class Transform {
   std::shared_ptr<const std::vector<float>> decode8_, decode16_;  // code → linear
   float noise_[9] = {};  // |matrix|·2⁻²⁰: the rows of the float error bound
   std::shared_ptr<const CodeThresholds> thresholds8_;  // RGB → RGB only
-  // 16-bit RGB → RGB or XYZ: the folded matrix in double, and tables built
-  // on first use (the decoding in double, the thresholds between codes).
+  // 16-bit RGB → RGB or XYZ: the folded matrix in double, and the decoding
+  // in double, tabulated on first use.
   double matrix_d_[9] = {};
   struct SixteenBit;
   std::shared_ptr<SixteenBit> sixteen_;
