@@ -437,10 +437,10 @@ Result<Transform> Transform::make(const ColourSpace& from, const ColourSpace& to
     t.decode8_ = decode_table(t.decode_, 256);
     t.decode16_ = decode_table(t.decode_, 65536);
     if (t.to_rgb_) {
-      // The error bound of transform.hpp, row by row.
-      // And 2⁻⁴⁰ of each decoded sample: the double path's own rounding,
-      // through the unfolded matrices (entries up to about 3), is a few
-      // 2⁻⁵³ of the pixel, not of S, which cancellation can make tiny.
+      // The error bound of transform.hpp, row by row: 2⁻²⁰ of each term of S,
+      // and 2⁻⁴⁰ of each decoded sample for the double path's own rounding
+      // (through the unfolded matrices, entries up to about 3, a few 2⁻⁵³ of
+      // the pixel, not of S, which cancellation can make tiny).
       for (int i = 0; i < 9; ++i) t.noise_[i] = std::fabs(t.matrix_[i]) * 0x1p-20f + 0x1p-40f;
       if (std::optional<CodeThresholds> c = CodeThresholds::make(t.encode_))
         t.thresholds8_ = std::make_shared<const CodeThresholds>(std::move(*c));

@@ -12,23 +12,23 @@
 // line from `first` (a power of two at most T₀/2) to 1 is cut into cells of
 // 2^m per octave, indexed by the float's bits, (bits(v) − bits(first)) >>
 // (23 − m); values below `first` fall in cell 0. Each cell [a, b) has a
-// margin a·2⁻ᵐ (its own width), and m is chosen so that at most one
-// threshold lies within the margin of the cell; the cell stores the code c
-// of the values below that window and that one threshold T as a 32-bit
-// word: c in the top 8 bits, a flag bit, and T/a in 23 bits of fixed point
-// (T = a·f·2⁻²², so T ∈ [0, 2a); a threshold farther up is stored as the
-// largest such f, which no value in the cell reaches). Then
-//   code = c + (v ≥ T), exact unless |v − T| ≤ noise or noise > a·2⁻ᵐ,
+// window, [a − w, b + w] with w = a·2⁻ᵐ⁻³ (an eighth of its width), and m is
+// chosen so that at most one threshold lies in the window; the cell stores
+// the code c of the values below the window and that one threshold T as a
+// 32-bit word: c in the top 8 bits, a flag bit, and T/a in 23 bits of fixed
+// point (T = a·f·2⁻²², so T ∈ [0, 2a); a threshold farther up is stored as
+// the largest such f, which no value in the cell reaches). Then
+//   code = c + (v ≥ T), exact unless |v − T| ≤ noise or noise > w,
 // where the caller falls back to the double path — unless the whole interval
 // v ± noise lies below T₀ or above T₂₅₄ (code 0 or 255 whatever the cell:
-// colours out of the target's gamut, clamped, with a large noise). A margin
-// in proportion to
-// the cell, not one noise bound for every value, keeps dark colours (whose
-// noise is as small as they are) decided by the cells even where the codes
-// are denser than the noise of bright ones. A cell that holds two
-// thresholds whatever m (only for curves steeper than any colour space's)
-// has the flag set: always the fallback. The tests check every 8-bit input
-// of the common spaces against the double path.
+// colours out of the target's gamut, clamped, with a large noise). A window
+// in proportion to the cell, not one noise bound for every value, keeps dark
+// colours (whose noise is as small as they are) decided by the cells even
+// where the codes are denser than the noise of bright ones. A cell that
+// holds two thresholds whatever m (only for curves steeper than any colour
+// space's, such as a 0.1 power at white) has the flag set: always the
+// fallback. The tests check every 8-bit input of the common spaces against
+// the double path.
 #pragma once
 
 #include <array>
@@ -79,7 +79,7 @@ class CodeThresholds {
   float first() const noexcept { return first_; }
   std::uint32_t first_bits() const noexcept { return first_bits_; }
   int shift() const noexcept { return shift_; }
-  float margin() const noexcept { return margin_; }  // 2⁻ᵐ⁻³
+  float margin() const noexcept { return margin_; }  // 2⁻ᵐ⁻³: the window is a·margin
   std::uint32_t last_cell() const noexcept { return last_cell_; }
   const std::uint32_t* cells() const noexcept { return cells_.data(); }
   std::size_t cell_count() const noexcept { return cells_.size(); }
