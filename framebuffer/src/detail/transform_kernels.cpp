@@ -98,8 +98,9 @@ HWY_INLINE V8 PickSource(std::uint8_t s, V8 c0, V8 c1, V8 c2, V8 c3) {
 // CodeThresholds::decide compute them in scalar. The six table lookups a
 // pixel (three decodings, three cells) are most of the time: a lookup costs
 // about as much as a load per lane on every x86 target, gathered or not
-// (BM_table_lookup in the benchmarks). Splitting the loop in two passes, so that the
-// cells' gathers wait on loads rather than on arithmetic, measured no faster.
+// (BM_table_lookup in the benchmarks). Splitting the loop in two passes, so
+// that the cells' gathers wait on loads rather than on arithmetic, measured
+// no faster.
 template <std::size_t In, std::size_t Out, bool Undecided>
 void Transform8Rows(const Transform& t, const std::byte* src_bytes, std::byte* dst_bytes,
                     std::size_t width, const P& p) {
