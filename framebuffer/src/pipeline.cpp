@@ -118,9 +118,9 @@ std::optional<Rgb16Layout> rgb16_layout(const PixelFormat& src, const PixelForma
   return l;
 }
 
+// A 16-bit sample; pixel_format.hpp stores them little-endian.
 std::uint16_t sample16(const std::byte* p) noexcept {
-  static_assert(std::endian::native ==
-                std::endian::little);  // the samples' order (pixel_format.hpp)
+  static_assert(std::endian::native == std::endian::little);
   std::uint16_t v;
   std::memcpy(&v, p, 2);
   return v;
