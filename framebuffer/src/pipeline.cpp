@@ -317,7 +317,6 @@ Result<Pipeline> Pipeline::make(const ImageDescription& src, const ImageDescript
           Transform::make(as_colour_space(src.space), as_colour_space(dst.space), conversion);
       if (!t) return t.error();
       plan->transform = std::move(*t);
-      tabulate_decoding(*plan);
       // Nothing but the transform between 8-bit RGB pixels: its correctly
       // rounded 8-bit kernel.
       if (options.fast_paths && plan->ops.size() == 1 && !df.is_indexed())
@@ -334,6 +333,7 @@ Result<Pipeline> Pipeline::make(const ImageDescription& src, const ImageDescript
           plan->rgb16 = *l;
           plan->path = "general/transform16";
         }
+      if (plan->route == Route::Float) tabulate_decoding(*plan);
     } else if (op == OpKind::Luma) {
       plan->luma_weights = luma_weights(dst.space, options.luma);
       plan->linear_luma = options.luma_domain == Domain::Linear;
