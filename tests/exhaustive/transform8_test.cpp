@@ -8,6 +8,7 @@
 // alpha passed through. Label `slow`: about a minute in a release build.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -58,9 +59,31 @@ TEST_P(EveryEightBitColour, IsCorrectlyRoundedOnEveryTarget) {
                       << 255 * ref.values[c] << ")";
     }
   }
-  std::printf("%s → %s: %zu of %zu samples differ from round(255·v); %zu threshold cells\n",
-              from.c_str(), to.c_str(), differ, 3 * n, t.eight_bit_plan().thresholds->cell_count());
+  // How many colours the float path leaves to the double one, by the plan's
+  // own arithmetic (Transform::EightBitPlan): the speed depends on it staying
+  // rare. 6.0·10⁻⁴ is the most of these pairs (Rec.2020 → sRGB).
+  const Transform::EightBitPlan plan = t.eight_bit_plan();
+  std::size_t fallbacks = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float x[3] = {plan.decode[rgb[3 * i]], plan.decode[rgb[3 * i + 1]],
+                        plan.decode[rgb[3 * i + 2]]};
+    bool near = false;
+    for (std::size_t c = 0; c < 3; ++c) {
+      const float* m = plan.matrix + 3 * c;
+      const float* e = plan.noise + 3 * c;
+      const float v = (m[0] * x[0] + m[1] * x[1]) + m[2] * x[2];
+      const float noise = (e[0] * x[0] + e[1] * x[1]) + e[2] * x[2];
+      near = plan.thresholds->decide(std::clamp(v, 0.0f, 1.0f), noise).near || near;
+    }
+    fallbacks += near;
+  }
+  std::printf(
+      "%s → %s: %zu of %zu samples differ from round(255·v); %zu threshold cells; "
+      "%zu colours (%.2g) by the double path\n",
+      from.c_str(), to.c_str(), differ, 3 * n, plan.thresholds->cell_count(), fallbacks,
+      static_cast<double>(fallbacks) / static_cast<double>(n));
   EXPECT_EQ(differ, 0u);
+  EXPECT_LT(fallbacks, n / 1000);
 
   // The kernel on every target.
   std::vector<std::uint8_t> got3(3 * n), got4(4 * n);
