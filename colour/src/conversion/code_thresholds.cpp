@@ -1,6 +1,7 @@
 #include "colourconv/conversion/code_thresholds.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace colourconv {
@@ -24,6 +25,7 @@ std::uint32_t codes_below(const std::array<double, 255>& t, double x) noexcept {
 std::optional<CodeThresholds> CodeThresholds::make(const TransferFunction& encoding) {
   if (code_of(encoding, 0) != 0 || code_of(encoding, 1) != 255) return {};
   CodeThresholds t;
+  std::array<double, 255> T{};
   // Bisection over the bit patterns of non-negative doubles, which order as
   // the values do: T_k is the last double of code ≤ k.
   std::uint64_t low = 0;
@@ -34,9 +36,8 @@ std::optional<CodeThresholds> CodeThresholds::make(const TransferFunction& encod
       const std::uint64_t mid = low + (high - low) / 2;
       (code_of(encoding, std::bit_cast<double>(mid)) <= k ? low : high) = mid;
     }
-    t.thresholds_[static_cast<std::size_t>(k)] = std::bit_cast<double>(low);
+    T[static_cast<std::size_t>(k)] = std::bit_cast<double>(low);
   }
-  const std::array<double, 255>& T = t.thresholds_;
   if (!std::is_sorted(T.begin(), T.end()) || !(T[0] > 0)) return {};
 
   // The first cell's start: a power of two at most T₀/2, no smaller than 2⁻⁴⁰.

@@ -6,9 +6,6 @@
 
 #include <hwy/highway.h>
 
-#include <algorithm>
-#include <cstring>
-
 #include "detail/transform_kernels.hpp"
 
 #ifndef COLOURCONV_TRANSFORM_KERNELS_ONCE
@@ -32,13 +29,18 @@ void write_pixel(const std::byte* in, const std::uint8_t* rgb, std::byte* out, c
   }
 }
 
+// The R, G, B of source pixel `in`.
+void read_rgb(const std::byte* in, std::uint8_t* rgb, const P& p) {
+  for (std::size_t c = 0; c < 3; ++c) rgb[c] = u8(in[p.source_rgb[c]]);
+}
+
 // Pixels one at a time through Transform::apply: the reference the vector
 // loop reproduces, and its tail.
 void transform_pixels(const Transform& t, const std::byte* src, std::byte* dst, std::size_t width,
                       const P& p) {
   std::uint8_t in[3], out[3];
   for (std::size_t x = 0; x < width; ++x, src += p.in_bytes, dst += p.out_bytes) {
-    for (int c = 0; c < 3; ++c) in[c] = u8(src[p.source_rgb[static_cast<std::size_t>(c)]]);
+    read_rgb(src, in, p);
     t.apply(std::span<const std::uint8_t>(in, 3), std::span<std::uint8_t>(out, 3));
     write_pixel(src, out, dst, p);
   }
@@ -51,7 +53,7 @@ void redo_exactly(const Transform& t, const std::byte* src, std::byte* dst,
   for (std::size_t x = 0; x < lanes; ++x) {
     if (near[x] == 0) continue;
     const std::byte* s = src + p.in_bytes * x;
-    for (int c = 0; c < 3; ++c) in[c] = u8(s[p.source_rgb[static_cast<std::size_t>(c)]]);
+    read_rgb(s, in, p);
     t.apply_exactly(in, out);
     write_pixel(s, out, dst + p.out_bytes * x, p);
   }

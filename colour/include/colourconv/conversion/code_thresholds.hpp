@@ -31,7 +31,6 @@
 // the double path.
 #pragma once
 
-#include <array>
 #include <bit>
 #include <cstdint>
 #include <optional>
@@ -90,13 +89,10 @@ class CodeThresholds {
   // v − noise above the second, decides code 0 or 255 (rounding included).
   float lowest() const noexcept { return lowest_; }
   float highest() const noexcept { return highest_; }
-  // T_k, for k = 0–254.
-  double threshold(int k) const noexcept { return thresholds_[static_cast<std::size_t>(k)]; }
   std::size_t undecided_cells() const noexcept { return undecided_; }
 
  private:
   CodeThresholds() = default;
-  std::array<double, 255> thresholds_{};
   float first_ = 0;
   std::uint32_t first_bits_ = 0;
   int shift_ = 0;
