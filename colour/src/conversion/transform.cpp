@@ -435,7 +435,9 @@ Result<Transform> Transform::make(const ColourSpace& from, const ColourSpace& to
     if (!t.to_lab_ && e != TransferKind::rec709_OETF && e != TransferKind::rec2020_OETF)
       t.sixteen_ = std::make_shared<SixteenBit>();
     t.decode8_ = decode_table(t.decode_, 256);
-    t.decode16_ = decode_table(t.decode_, 65536);
+    // The float 16-bit decoding serves only the camera OETFs' 16-bit path;
+    // the others tabulate theirs in double on first use (sixteen_bit()).
+    if (!t.sixteen_ && !t.to_lab_) t.decode16_ = decode_table(t.decode_, 65536);
     if (t.to_rgb_) {
       // The error bound of transform.hpp, row by row: 2⁻²⁰ of each term of S,
       // and 2⁻⁴⁰ of each decoded sample for the double path's own rounding
