@@ -11,8 +11,6 @@
 #include <xmmintrin.h>
 #endif
 
-#include "colourconv/algebra/cube_root.hpp"
-
 namespace colourconv {
 namespace {
 
@@ -416,21 +414,25 @@ Result<Transform> Transform::make(const ColourSpace& from, const ColourSpace& to
     t.compiled_ = true;
     t.to_lab_ = to.kind == SpaceKind::Lab;
     const XYZ white = xy_to_XYZ(options.white);
-    t.white_[0] = static_cast<float>(white.X);
-    t.white_[1] = static_cast<float>(white.Y);
-    t.white_[2] = static_cast<float>(white.Z);
     t.to_rgb_ = to.kind == SpaceKind::RGB;
     // To XYZ relative to W (for XYZ and Lab), and on to the target's RGB.
     const Matrix3 to_hub = RGB_to_XYZ_matrix(from.rgb, options.white, options.adaptation);
     const Matrix3 m =
         t.to_rgb_ ? XYZ_to_RGB_matrix(to.rgb, options.white, options.adaptation) * to_hub : to_hub;
+    // For Lab, each row over the white's component: X/Xₙ, Y/Yₙ, Z/Zₙ.
+    const double row_scale[3] = {t.to_lab_ ? 1 / white.X : 1, t.to_lab_ ? 1 / white.Y : 1,
+                                 t.to_lab_ ? 1 / white.Z : 1};
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
-        t.matrix_[3 * i + j] = static_cast<float>(m[i][j]);
+        t.matrix_[3 * i + j] = static_cast<float>(m[i][j] * row_scale[i]);
         t.matrix_d_[3 * i + j] = m[i][j];
       }
+    if (t.to_lab_)
+      t.lab_lightness_ = PiecewiseCubicTransfer::encoding(TransferFunction(TransferKind::Lstar));
     t.decode_ = from.rgb.transfer;
     t.encode_ = t.to_rgb_ ? to.rgb.transfer : TransferFunction();
+    t.decode_float_ = PiecewiseCubicTransfer::decoding(t.decode_);
+    t.encode_float_ = PiecewiseCubicTransfer::encoding(t.encode_);
     const TransferKind e = t.encode_.kind();
     if (!t.to_lab_ && e != TransferKind::rec709_OETF && e != TransferKind::rec2020_OETF)
       t.sixteen_ = std::make_shared<SixteenBit>();
@@ -604,23 +606,21 @@ void Transform::finish(float r, float g, float b, float* out) const noexcept {
   float v[3];
   for (int i = 0; i < 3; ++i) v[i] = (m[3 * i] * r + m[3 * i + 1] * g) + m[3 * i + 2] * b;
   if (!to_lab_) {
-    for (int i = 0; i < 3; ++i) out[i] = static_cast<float>(encode_.encode(v[i]));
+    for (int i = 0; i < 3; ++i) out[i] = encode_float_(v[i]);
     return;
   }
-  // CIELAB as models/lab.cpp, in float: f(t) = ∛t above (6/29)³, else
-  // (841/108) t + 4/29, written with κ = 24389/27 as (κt + 16)/116. The
-  // inline cube_root rather than libm's cbrt, within 4 ulp of the double
-  // root: the 8-bit sRGB → Lab benchmark takes 28 ms a megapixel with it,
-  // 38 with cbrt.
-  constexpr float kEpsilon = 216.0f / 24389.0f, kKappa = 24389.0f / 27.0f;
-  float f[3];
-  for (int i = 0; i < 3; ++i) {
-    const float t = v[i] / white_[i];
-    f[i] = t > kEpsilon ? static_cast<float>(cube_root(t)) : (kKappa * t + 16) / 116;
-  }
-  out[0] = 116 * f[1] - 16;
-  out[1] = 500 * (f[0] - f[1]);
-  out[2] = 200 * (f[1] - f[2]);
+  // CIELAB as models/lab.cpp, over l = L*(t)/100 of each t = X/Xₙ, Y/Yₙ,
+  // Z/Zₙ (the matrix rows are divided by the white): L*(t) = 116 f(t) − 16,
+  // so f(t₀) − f(t₁) = 100 (l₀ − l₁)/116, and a* = 500 (f₀ − f₁),
+  // b* = 200 (f₁ − f₂). l is the lstar curve's piecewise cubic for t > 0
+  // (within 2·10⁻⁷ of it), and κt/100 at and below 0, where models/lab.cpp
+  // keeps to the linear segment (the curve would mirror the cube root).
+  constexpr float kKappa = 24389.0f / 27.0f;
+  float l[3];
+  for (int i = 0; i < 3; ++i) l[i] = v[i] > 0 ? lab_lightness_(v[i]) : kKappa / 100 * v[i];
+  out[0] = 100 * l[1];
+  out[1] = 50000.0f / 116 * (l[0] - l[1]);
+  out[2] = 20000.0f / 116 * (l[1] - l[2]);
 }
 
 void Transform::apply(std::span<const float> in, std::span<float> out) const noexcept {

@@ -78,7 +78,7 @@ TEST(Transform, EightBitSRGBToFloatLabAgreesWithTheDoublePath) {
   const Transform t = make("srgb", "lab");
   std::vector<std::uint8_t> in(3 * 256 * 256);
   std::vector<float> out(in.size());
-  double worst = 0;
+  double worst = 0, worst_delta_E = 0;
   for (int r = 0; r < 256; ++r) {
     for (std::size_t i = 0; i < 256 * 256; ++i) {
       in[3 * i] = static_cast<std::uint8_t>(r);
@@ -89,12 +89,21 @@ TEST(Transform, EightBitSRGBToFloatLabAgreesWithTheDoublePath) {
     for (std::size_t p = 0; p < 256 * 256; p += 7) {
       const std::vector<double> v{in[3 * p] / 255.0, in[3 * p + 1] / 255.0, in[3 * p + 2] / 255.0};
       const ConvertedColour ref = t.conversion().apply(v);
-      for (std::size_t c = 0; c < 3; ++c)
-        worst = std::max(worst, std::abs(out[3 * p + c] - ref.values[c]) / 100);
+      double square = 0;
+      for (std::size_t c = 0; c < 3; ++c) {
+        const double d = out[3 * p + c] - ref.values[c];
+        worst = std::max(worst, std::abs(d) / 100);
+        square += d * d;
+      }
+      worst_delta_E = std::max(worst_delta_E, std::sqrt(square));
     }
   }
-  std::printf("srgb uint8 → lab float: largest difference %.3g of the 0–100 scale\n", worst);
+  std::printf("srgb uint8 → lab float: largest difference %.3g of the 0–100 scale, ΔE76 %.3g\n",
+              worst, worst_delta_E);
   EXPECT_LE(worst, test::kFloatPipeline);
+  // The float pipelines' promise for CIELAB: ΔE76 within 10⁻⁴ of the double
+  // path (float keeps f ≈ 1 to 6·10⁻⁸, and a* = 500 (f₀ − f₁) multiplies it).
+  EXPECT_LE(worst_delta_E, 1e-4);
 }
 
 // 16-bit RGB → RGB (and XYZ) against round(65535·v) of the double path: a

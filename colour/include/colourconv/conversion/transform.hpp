@@ -4,7 +4,10 @@
 //
 // The plan folds every matrix of the path into one (linear RGB → linear RGB,
 // or → XYZ), tabulates the decoding transfer function for 8- and 16-bit
-// input (256 and 65 536 entries), and works in float between. 8-bit RGB →
+// input (256 and 65 536 entries), and works in float between; float samples
+// and the float outputs' encodings go through the curves' piecewise cubics
+// (piecewise_cubic_transfer.hpp), not pow, and CIELAB through the lstar
+// curve's. 8-bit RGB →
 // 8-bit RGB is correctly rounded: each output code is decided from the float
 // value by the encoding's thresholds in linear light (code_thresholds.hpp)
 // with a bound on the float's error, and the rare sample that lies within
@@ -65,7 +68,8 @@
 //                   no inverse there: within 1 code
 //   float → float   within 2e-6 absolute for values in 0–1 (float rounding
 //                   over a decode, a 3×3 product and an encode; for Lab,
-//                   2e-6 of its 0–100 scale); CMY/CMYK over the same RGB
+//                   2e-6 of its 0–100 scale, and ΔE76 within 1e-4 from
+//                   8-bit sRGB); CMY/CMYK over the same RGB
 //                   space within 5e-7 (a few float roundings of values ≤ 1,
 //                   and C' = 1 − R/w depends on ratios, which float keeps to
 //                   2⁻²⁴ relative however dark the colour)
@@ -84,6 +88,7 @@
 
 #include "colourconv/conversion/code_thresholds.hpp"
 #include "colourconv/conversion/colour_space.hpp"
+#include "colourconv/models/piecewise_cubic_transfer.hpp"
 
 namespace colourconv {
 
@@ -107,7 +112,7 @@ class Transform {
   // and apply_decoded() on those values writes what apply(float) writes —
   // bit for bit. Only for the folded matrix path (matrix_path()).
   bool matrix_path() const noexcept { return compiled_ && !device_; }
-  float decode_sample(float v) const noexcept { return static_cast<float>(decode_.decode(v)); }
+  float decode_sample(float v) const noexcept { return decode_float_(v); }
   void apply_decoded(std::span<const float> linear, std::span<float> out) const noexcept;
 
   // What apply(uint8 → uint8) computes for RGB → RGB, for vector kernels
@@ -141,12 +146,14 @@ class Transform {
   bool compiled_ = false;
   bool to_rgb_ = false;  // the compiled path ends in RGB (else XYZ or Lab)
   bool to_lab_ = false;  // float outputs only; integer Lab runs per pixel
-  float white_[3] = {1, 1, 1};
 
   // Matrix, then encode (RGB, XYZ) or CIELAB, into out[0..2].
   void finish(float r, float g, float b, float* out) const noexcept;
   float matrix_[9] = {};
   TransferFunction decode_, encode_;
+  // The float path's curves (piecewise_cubic_transfer.hpp).
+  PiecewiseCubicTransfer decode_float_, encode_float_;
+  PiecewiseCubicTransfer lab_lightness_;  // L*/100 of Y/Yₙ: the lstar curve
   std::shared_ptr<const std::vector<float>> decode8_, decode16_;  // code → linear
   float noise_[9] = {};  // |matrix|·2⁻²⁰: the rows of the float error bound
   std::shared_ptr<const CodeThresholds> thresholds8_;  // RGB → RGB only
