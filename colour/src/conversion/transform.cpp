@@ -572,10 +572,22 @@ void Transform::apply(std::span<const std::uint16_t> in,
         } else if (v - bound > s.highest) {
           code = 65535;
         } else {
-          const double e = encode_.encode(v), y = 65535 * e;
-          code = quantise<std::uint16_t>(e, 65535);
-          const double move = 2 * (y * K * bound / (v - bound)) + 0x1p-30;
-          near |= !(v > 2 * bound) || !(std::fabs(y - std::floor(y) - 0.5) > move);
+          const double move = 2 * (K * bound / (v - bound));
+          // First the float cubic on float(v): within 2·10⁻⁷ of E(float(v))
+          // (piecewise_cubic_transfer.hpp), which is within K·2⁻²⁴ of E(v)
+          // relatively; both doubled for the rounding of the bounds
+          // themselves. Where that leaves the half code in doubt, E(v) in
+          // double.
+          const double y_float = v >= 0x1p-100 ? 65535.0 * encode_float_(static_cast<float>(v)) : 0;
+          if (y_float > 0 && std::fabs(y_float - std::floor(y_float) - 0.5) >
+                                 y_float * (move + 4e-7 + K * 0x1p-23) + 0x1p-30) {
+            code = static_cast<std::uint16_t>(std::min(std::floor(y_float + 0.5), 65535.0));
+          } else {
+            const double e = encode_.encode(v), y = 65535 * e;
+            code = quantise<std::uint16_t>(e, 65535);
+            near |= !(std::fabs(y - std::floor(y) - 0.5) > y * move + 0x1p-30);
+          }
+          near |= !(v > 2 * bound);
         }
         out[3 * p + static_cast<std::size_t>(i)] = code;
       }

@@ -59,13 +59,15 @@
 //                   CMY/CMYK over the same space: the nearest code but within
 //                   float rounding of a tie (the model has exact ties)
 //   uint16 → uint16 RGB → RGB or XYZ exactly round(65535·v): the decoding
-//                   and the folded matrix in double, the code from the
-//                   encoding in double where a bound on its error (2⁻⁴⁶·S +
-//                   2⁻⁴⁴ of the pixel in linear light, through a bound on the
-//                   curve's elasticity)
-//                   cannot cross a half code, else the double Conversion;
-//                   except into the camera OETFs, whose gap makes decode()
-//                   no inverse there: within 1 code
+//                   and the folded matrix in double; the code from the
+//                   encoding's float cubic where its bound (2·10⁻⁷, and
+//                   K·2⁻²⁴ for rounding v to float, K the curve's
+//                   elasticity bound) and the bound on v (2⁻⁴⁶·S + 2⁻⁴⁴ of
+//                   the pixel in linear light, through K) cannot cross a
+//                   half code, else from the encoding in double under the
+//                   second bound alone, else the double Conversion; except
+//                   into the camera OETFs, whose gap makes decode() no
+//                   inverse there: within 1 code
 //   float → float   within 2e-6 absolute for values in 0–1 (float rounding
 //                   over a decode, a 3×3 product and an encode; for Lab,
 //                   2e-6 of its 0–100 scale, and ΔE76 within 1e-4 from
