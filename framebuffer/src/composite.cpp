@@ -14,7 +14,7 @@
 
 #include "colourconv/fb/sample_rules.hpp"
 #include "colourconv/name_table.hpp"
-#include "detail/composite_src_over.hpp"
+#include "detail/composite_kernels.hpp"
 #include "detail/pixel_codec.hpp"
 #include "detail/strips.hpp"
 
@@ -494,11 +494,11 @@ Result<Compositor> Compositor::make(ConstImageView fg, const ImageDescription& b
   // encoded values (in linear light a pre-multiplied foreground is
   // un-pre-multiplied and pre-multiplied again on the way).
   const bool straight_bg = bg.format.has_alpha() && bg.format.alpha != AlphaKind::Premultiplied;
-  if (o.fast_paths && o.op == CompositeOperator::SrcOver && o.opacity == 1 && encoded &&
-      (!straight_bg || o.domain == Domain::Encoded) && same_encoding(fg.space(), bg.space)) {
-    if (const auto fast = detail::find_src_over_kernel(fg.format(), bg.format, o.simd)) {
+  if (o.fast_paths && o.opacity == 1 && encoded && (!straight_bg || o.domain == Domain::Encoded) &&
+      same_encoding(fg.space(), bg.space)) {
+    if (auto fast = detail::find_composite_kernel(o.op, fg.format(), bg.format, o.simd)) {
       const unsigned threads = o.convert.threads;
-      const auto kernel = fast->kernel;
+      const detail::CompositePath kernel = *fast;
       const std::size_t bg_bytes = bg.format.bits_per_pixel / 8;
       impl->run = [fg, sx, sy, threads, kernel, bg_bytes](const ImageView& rows,
                                                           std::size_t first_row) -> Result<bool> {

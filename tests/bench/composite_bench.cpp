@@ -66,7 +66,8 @@ void BM_memcpy_background(benchmark::State& state) {
 BENCHMARK(BM_memcpy_background)->Arg(2048)->Arg(4096)->Unit(benchmark::kMillisecond);
 
 void src_over(benchmark::State& state, const PixelFormat& fg_format, const PixelFormat& bg_format,
-              SimdLevel level, bool fast, bool opaque) {
+              SimdLevel level, bool fast, bool opaque,
+              CompositeOperator op = CompositeOperator::SrcOver) {
   const auto side = static_cast<std::size_t>(state.range(0));
   const Image fg = random_image(side, fg_format, 1);
   Image bg0 = random_image(side, bg_format, 2);
@@ -74,6 +75,7 @@ void src_over(benchmark::State& state, const PixelFormat& fg_format, const Pixel
     for (std::size_t i = 3; i < bg0.bytes().size(); i += 4) bg0.bytes()[i] = std::byte{255};
   Image bg = bg0;
   CompositeOptions options;
+  options.op = op;
   options.simd = level;
   options.fast_paths = fast;
   std::string path;
@@ -115,6 +117,30 @@ BENCHMARK_CAPTURE(src_over, RGBA8888, RGBA8888, RGBA8888, SimdLevel::Best, true,
     ->Arg(4096)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(src_over, RGBA8888_opaque_bg, RGBA8888, RGBA8888, SimdLevel::Best, true, true)
+    ->Arg(2048)
+    ->Unit(benchmark::kMillisecond);
+
+// The other operators: in 32-bit lanes onto pre-multiplied rows (src-atop
+// and xor weigh both sides), the float-lane kernel onto straight ones, and
+// the general path for scale.
+BENCHMARK_CAPTURE(src_over, src_atop_RGBA8888_onto_PRE, RGBA8888, RGBA8888_PRE, SimdLevel::Best,
+                  true, false, CompositeOperator::SrcAtop)
+    ->Arg(4096)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(src_over, xor_RGBA8888_PRE, RGBA8888_PRE, RGBA8888_PRE, SimdLevel::Best, true,
+                  false, CompositeOperator::Xor)
+    ->Arg(4096)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(src_over, xor_RGBA8888_PRE_scalar, RGBA8888_PRE, RGBA8888_PRE, SimdLevel::Scalar,
+                  true, false, CompositeOperator::Xor)
+    ->Arg(4096)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(src_over, xor_RGBA8888, RGBA8888, RGBA8888, SimdLevel::Best, true, false,
+                  CompositeOperator::Xor)
+    ->Arg(4096)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(src_over, xor_RGBA8888_general, RGBA8888, RGBA8888, SimdLevel::Best, false, false,
+                  CompositeOperator::Xor)
     ->Arg(2048)
     ->Unit(benchmark::kMillisecond);
 

@@ -67,13 +67,15 @@
 //   → 0, alpha clamped to 0–1; colour NaN → 0, ±Inf → ±FLT_MAX (so that a
 //   factor of 0 gives 0, never Inf·0 = NaN). A float result may still
 //   overflow to ±Inf where two huge colours are added.
-// - The fast path: src-over at opacity 1 in the Encoded domain of an
+// - The fast path: any operator at opacity 1 in the Encoded domain of an
 //   RGBA8888 or BGRA8888 image (straight or _PRE) onto one of the same
 //   channel order and space — pre-multiplied, straight, or an opaque RGB888
-//   or BGR888 — runs a SIMD row kernel (Highway, the best target this CPU
-//   has) that writes the bytes the general path writes (tested on every
-//   target); CompositeOptions::fast_paths = false or simd = Scalar select
-//   the general path or the kernel's portable fallback.
+//   or BGR888 for the operators whose result stays opaque there (src-over,
+//   dst-over, src-atop, dst, plus) — runs a SIMD row kernel (Highway, the
+//   best target this CPU has) that writes the bytes the general path writes
+//   (tested on every target, every operator); CompositeOptions::fast_paths
+//   = false or simd = Scalar select the general path or the kernel's
+//   portable fallback.
 // Errors: opacity outside 0–1 or NaN; fg and bg overlapping in memory; what
 // convert() refuses (an indexed image without a palette, spaces that cannot
 // be converted).
