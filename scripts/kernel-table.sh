@@ -46,7 +46,7 @@ RGBA8888 → BGRA8888|bytes|convert_benchmark/RGBA8888_to_BGRA8888|convert_bench
 RGB888 → RGB565|bytes|convert_benchmark/RGB888_to_RGB565|convert_benchmark/RGB888_to_RGB565_scalar|BM_memcpy/3|≥ 0.95×
 src-over RGBA8888 onto RGBA8888, 4096²|bytes|src_over/RGBA8888/4096|-|BM_memcpy_background/4096|≥ 0.3×
 Floyd–Steinberg to 16 colours, 2048²|time|BM_floyd_steinberg_palette16/encoded:0/real_time|-|BM_imagemagick_floyd_steinberg_palette16/iterations:3/manual_time|≥ 10×
-ordered 8×8, 2048²|time|BM_bayer8_rgb/real_time|-|BM_imagemagick_ordered_o8x8/iterations:3/manual_time|≥ 20×
+ordered 8×8, 2048²|time|BM_bayer8_rgb/real_time|BM_bayer8_rgb_scalar/real_time|BM_imagemagick_ordered_o8x8/iterations:3/manual_time|≥ 20×
 EOF
 )
 rows=$(printf '%s\n' "$rows" | grep -E -- "$only" || true)

@@ -540,7 +540,9 @@ Result<bool> run_engine(const PreparedDither& p, detail::RowSource& source, deta
   const float spread = p.plan.palette ? static_cast<float>(options.palette_spread.value_or(
                                             default_spread(p.plan.palette->entries)))
                                       : 0.0f;
-  return detail::run_ordered(source, sink, p.plan, *p.thresholds, spread, options.threads);
+  const detail::SimdTarget target = detail::simd_target_for(options.simd);
+  return detail::run_ordered(source, sink, p.plan, *p.thresholds, spread, options.threads,
+                             options.fast_paths ? &target : nullptr);
 }
 
 }  // namespace

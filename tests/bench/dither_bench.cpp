@@ -88,10 +88,13 @@ void run_dither(benchmark::State& state, const DitherTarget& target, const Dithe
   pixels(state);
 }
 
+// One worker, as ImageMagick is held to below; the _threads benchmarks set
+// their own count.
 DitherOptions options(DitherMethod method, std::int64_t encoded) {
   DitherOptions o;
   o.method = method;
   o.domain = encoded ? Domain::Encoded : Domain::Linear;
+  o.threads = 1;
   return o;
 }
 
@@ -172,6 +175,21 @@ void BM_bayer8_rgb(benchmark::State& state) {
 }
 BENCHMARK(BM_bayer8_rgb)->UseRealTime()->Unit(benchmark::kMillisecond);
 
+// The byte kernel at Highway's portable fallback, and the float engine it replaces.
+void BM_bayer8_rgb_scalar(benchmark::State& state) {
+  DitherOptions o = options(DitherMethod::Bayer8, 1);
+  o.simd = SimdLevel::Scalar;
+  run_dither(state, DitherTarget::per_channel(2), o);
+}
+BENCHMARK(BM_bayer8_rgb_scalar)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+void BM_bayer8_rgb_float_engine(benchmark::State& state) {
+  DitherOptions o = options(DitherMethod::Bayer8, 1);
+  o.fast_paths = false;
+  run_dither(state, DitherTarget::per_channel(2), o);
+}
+BENCHMARK(BM_bayer8_rgb_float_engine)->UseRealTime()->Unit(benchmark::kMillisecond);
+
 void BM_bayer8_grey1(benchmark::State& state) {
   run_dither(state, DitherTarget::grey(2), options(DitherMethod::Bayer8, 1));
 }
@@ -209,14 +227,16 @@ const MagickFiles& magick_files() {
   return files;
 }
 
-// `convert in.ppm ARGS OUT` minus `convert in.ppm out.ppm`, each iteration.
+// `convert in.ppm ARGS OUT` minus `convert in.ppm out.ppm`, each iteration,
+// on one thread (MAGICK_THREAD_LIMIT=1: its OpenMP loops, ordered dithering
+// among them, would otherwise take every core).
 void imagemagick(benchmark::State& state, const std::string& args, bool bits) {
   const MagickFiles& f = magick_files();
   using quality::quote;
+  const std::string convert = "MAGICK_THREAD_LIMIT=1 convert ";
   bench::time_against_baseline(
-      state, "convert",
-      "convert " + quote(f.in) + " " + args + " " + quote(bits ? f.out_bits : f.out),
-      "convert " + quote(f.in) + " " + quote(f.out));
+      state, "convert", convert + quote(f.in) + " " + args + " " + quote(bits ? f.out_bits : f.out),
+      convert + quote(f.in) + " " + quote(f.out));
   pixels(state);
 }
 

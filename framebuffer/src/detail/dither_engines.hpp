@@ -15,6 +15,7 @@
 #include "detail/dither_levels.hpp"
 #include "detail/dither_palette.hpp"
 #include "detail/dither_rows.hpp"
+#include "detail/simd_targets.hpp"
 
 namespace colourconv::fb::detail {
 
@@ -52,6 +53,10 @@ class ThresholdRows {
   explicit ThresholdRows(ClusteredDotScreen screen);
   explicit ThresholdRows(float constant);  // the same threshold everywhere
   void fill(std::size_t y, float* t, std::size_t width) const noexcept;
+  // The rows after which the thresholds repeat: a mask's height, or 0 for
+  // a screen, evaluated at every pixel.
+  std::size_t period_rows() const noexcept { return screen_ ? 0 : height_; }
+  std::size_t period_columns() const noexcept { return width_; }
 
  private:
   std::size_t width_ = 1, height_ = 1;
@@ -69,8 +74,12 @@ Result<bool> run_error_diffusion(RowSource& source, RowSink& sink, const EngineP
 
 // `spread`: the reach of the threshold for a palette target (ignored for
 // levels). Rows run on `threads` workers (strips.hpp), each strip with its
-// own copy of `source` and `sink`.
+// own copy of `source` and `sink`. With `simd`, two levels a channel from
+// RGB888 to RGB888 or GREY8 to GREY8 under a mask run the byte kernel
+// (threshold_kernels.hpp) at that target, on the engine's decisions
+// tabulated for every code and cell: the same bytes.
 Result<bool> run_ordered(const RowSource& source, const RowSink& sink, const EnginePlan& plan,
-                         const ThresholdRows& thresholds, float spread, unsigned threads);
+                         const ThresholdRows& thresholds, float spread, unsigned threads,
+                         const SimdTarget* simd = nullptr);
 
 }  // namespace colourconv::fb::detail

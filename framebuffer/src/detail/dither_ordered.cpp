@@ -8,6 +8,7 @@
 
 #include "detail/dither_engines.hpp"
 #include "detail/strips.hpp"
+#include "detail/threshold_kernels.hpp"
 
 namespace colourconv::fb::detail {
 
@@ -89,13 +90,106 @@ void palette_row(const PaletteLevels& p, float spread, const float* in, const fl
   }
 }
 
+// Two levels a channel between byte images of one layout, tabulated: for
+// mask row r, byte i of a row (pixel x = i / C, channel c = i % C), the
+// largest code whose level is 0 — two_levels_row's rule, (v − lo)·(1/gap)
+// > t, over the source's working value v of each code, nondecreasing in
+// the code (checked), so the level is 0 up to that code and 1 above — and
+// the codes the sink writes for the two levels.
+struct OrderedBytes {
+  std::size_t row_bytes = 0, period = 1;
+  std::vector<std::uint8_t> boundary;   // period × row_bytes
+  std::vector<std::uint8_t> low, high;  // row_bytes
+};
+
+std::optional<OrderedBytes> ordered_bytes(const RowSource& source, const RowSink& sink,
+                                          const EnginePlan& plan, const ThresholdRows& thresholds) {
+  const PixelFormat& f = source.format();
+  const std::size_t C = static_cast<std::size_t>(plan.channels);
+  const bool layout = (f == formats::RGB888 && C == 3) || (f == formats::GREY8 && C == 1);
+  if (!layout || plan.palette || source.has_alpha() || sink.format() != f ||
+      source.channels() != plan.channels || thresholds.period_rows() == 0)
+    return std::nullopt;
+  const std::size_t w = source.width(), period = thresholds.period_rows();
+  // Tables beyond 16 MiB are not worth it for a mask that tall.
+  if (period * C * w > (std::size_t{16} << 20)) return std::nullopt;
+  float lo[3], inverse[3];
+  const std::array<float, 256>* values[3];
+  for (std::size_t c = 0; c < C; ++c) {
+    const LevelSet& set = plan.levels[c];
+    values[c] = source.domain_values(c);
+    if (set.size() != 2 || !values[c] || set.code(0) > 255 || set.code(1) > 255)
+      return std::nullopt;
+    for (std::size_t k = 1; k < 256; ++k)
+      if (!((*values[c])[k] >= (*values[c])[k - 1])) return std::nullopt;
+    lo[c] = set.value(0), inverse[c] = set.inverse_gap(0);
+  }
+  OrderedBytes b;
+  b.row_bytes = C * w, b.period = period;
+  b.boundary.resize(period * b.row_bytes);
+  b.low.resize(b.row_bytes), b.high.resize(b.row_bytes);
+  for (std::size_t i = 0; i < b.row_bytes; ++i) {
+    b.low[i] = static_cast<std::uint8_t>(plan.levels[i % C].code(0));
+    b.high[i] = static_cast<std::uint8_t>(plan.levels[i % C].code(1));
+  }
+  // Each (row, column of the mask, channel) once, then tiled along the row.
+  const std::size_t columns = std::min(w, thresholds.period_columns());
+  std::vector<float> t(columns);
+  for (std::size_t r = 0; r < period; ++r) {
+    thresholds.fill(r, t.data(), columns);
+    std::uint8_t* row = b.boundary.data() + r * b.row_bytes;
+    for (std::size_t i = 0; i < C * columns; ++i) {
+      const std::size_t c = i % C;
+      const auto level_one = [&](int k) {
+        return ((*values[c])[static_cast<std::size_t>(k)] - lo[c]) * inverse[c] > t[i / C];
+      };
+      // Code 0 at level 1 cannot be written as a boundary: the general path.
+      if (level_one(0)) return std::nullopt;
+      int zero = 0, one = 256;  // level(zero) = 0; level(one) = 1, or one = 256
+      while (one - zero > 1) {
+        const int mid = (zero + one) / 2;
+        (level_one(mid) ? one : zero) = mid;
+      }
+      row[i] = static_cast<std::uint8_t>(zero);
+    }
+    for (std::size_t i = C * columns; i < b.row_bytes; ++i) row[i] = row[i - C * columns];
+  }
+  return b;
+}
+
 }  // namespace
 
 Result<bool> run_ordered(const RowSource& source_plan, const RowSink& sink_plan,
                          const EnginePlan& plan, const ThresholdRows& thresholds, float spread,
-                         unsigned threads) {
+                         unsigned threads, const SimdTarget* simd) {
   const std::size_t w = source_plan.width(), h = source_plan.height();
   const std::size_t C = static_cast<std::size_t>(plan.channels);
+  if (simd)
+    if (const std::optional<OrderedBytes> bytes =
+            ordered_bytes(source_plan, sink_plan, plan, thresholds)) {
+      const ThresholdBytesKernel kernel = find_threshold_bytes_kernel(*simd).kernel;
+      const std::size_t rows_per_strip = strip_rows(w);
+      const std::size_t strips = (h + rows_per_strip - 1) / rows_per_strip;
+      std::mutex failure_mutex;
+      std::optional<std::pair<std::size_t, Error>> failure;
+      run_strips(strips, threads, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t y = begin * rows_per_strip; y < std::min(h, end * rows_per_strip); ++y) {
+          const Result<const std::byte*> row = source_plan.row_bytes(y);
+          if (!row) {
+            const std::lock_guard lock(failure_mutex);
+            if (!failure || y < failure->first) failure.emplace(y, row.error());
+            return;
+          }
+          kernel(reinterpret_cast<const std::uint8_t*>(*row),
+                 bytes->boundary.data() + (y % bytes->period) * bytes->row_bytes, bytes->low.data(),
+                 bytes->high.data(), reinterpret_cast<std::uint8_t*>(sink_plan.row(y)),
+                 bytes->row_bytes);
+          sink_plan.row_written(y);
+        }
+      });
+      if (failure) return failure->second;
+      return true;
+    }
   bool two = true;
   for (std::size_t c = 0; c < C; ++c) two = two && plan.levels[c].size() == 2;
   // Every pixel is on its own: strips of rows run on the workers, each with

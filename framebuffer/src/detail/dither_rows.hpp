@@ -78,6 +78,15 @@ class RowSource {
   // is: for CMYK separation, which works on code values.
   Result<bool> read_encoded_rgb(std::size_t y, float* rgb);
 
+  // For kernels that read the bytes themselves: the image's format, row y's
+  // bytes, and — for a format read by table (codes of at most 8 bits) —
+  // the working value read() gives code k of colour slot c, or null.
+  const PixelFormat& format() const noexcept { return image_.format(); }
+  Result<const std::byte*> row_bytes(std::size_t y) const { return row_at(y); }
+  const std::array<float, 256>* domain_values(std::size_t c) const noexcept {
+    return codec_ ? &tables_[c].domain : nullptr;
+  }
+
  private:
   RowSource() = default;
   Result<bool> read_general(const std::byte* row);
@@ -135,6 +144,14 @@ class RowSink {
   using RowConsumer = std::function<void(std::size_t y, const std::byte* row)>;
   void stream_rows(RowConsumer consumer) { consumer_ = std::move(consumer); }
   bool streams() const noexcept { return static_cast<bool>(consumer_); }
+
+  // For kernels that write the bytes themselves: the output's format, the
+  // bytes to fill for row y, and row_written(y) once they are.
+  const PixelFormat& format() const noexcept { return out_.format(); }
+  std::byte* row(std::size_t y) const noexcept { return out_.row(consumer_ ? 0 : y); }
+  void row_written(std::size_t y) const {
+    if (consumer_) consumer_(y, out_.row(0));
+  }
 
  private:
   ImageView out_;

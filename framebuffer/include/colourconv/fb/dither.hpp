@@ -298,6 +298,14 @@ struct DitherOptions {
   // serpentine order a row needs all of the row above, and it runs on the
   // calling thread.
   unsigned threads = 0;
+
+  // Ordered dithering to two levels a channel from RGB888 to RGB888, or
+  // GREY8 to GREY8, under a mask (not a screen) runs a SIMD byte kernel on
+  // the engine's own decisions tabulated for every code and mask cell — the
+  // same bytes, tested on every target. `fast_paths` false takes the float
+  // engine; `simd` caps the target (Scalar: Highway's portable fallback).
+  bool fast_paths = true;
+  SimdLevel simd = SimdLevel::Best;
 };
 
 // The domain a method works in under these options.
