@@ -8,7 +8,10 @@
 #
 # Ratios are "how many times the baseline's speed": baseline time over
 # colourconv's time, or for the rows against memcpy, colourconv's bytes per
-# second (read plus written) over memcpy's. One thread throughout. Needs a
+# second (read plus written) over memcpy's. RGB888 → RGB565 writes 2 bytes
+# a pixel for the 3 it reads, so it has both: bytes per second against
+# memcpy's 3 + 3, and time against memcpy of the source image. One thread
+# throughout. Needs a
 # release build with benchmarks (cmake --preset release; the binary is
 # build/release/tests/bench/colourconv_bench).
 set -euo pipefail
@@ -21,7 +24,7 @@ while [ $# -gt 0 ]; do
     --runs) runs=$2; shift 2 ;;
     --binary) binary=$2; shift 2 ;;
     --only) only=$2; shift 2 ;;
-    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "kernel-table: unknown argument '$1'; expected --runs N, --binary PATH or --only REGEX" >&2; exit 2 ;;
   esac
 done
@@ -44,7 +47,8 @@ float linear RGB → XYZ (matrix)|time|BM_colourconv_linear_float_to_XYZ|-|BM_OC
 RGB888 → BGR888|bytes|convert_benchmark/RGB888_to_BGR888|convert_benchmark/RGB888_to_BGR888_scalar|BM_memcpy/3|≥ 0.95×
 RGBA8888 → BGRA8888|bytes|convert_benchmark/RGBA8888_to_BGRA8888|convert_benchmark/RGBA8888_to_BGRA8888_scalar|BM_memcpy/4|≥ 0.95×
 RGB888 → RGB565|bytes|convert_benchmark/RGB888_to_RGB565|convert_benchmark/RGB888_to_RGB565_scalar|BM_memcpy/3|≥ 0.95×
-src-over RGBA8888 onto RGBA8888, 4096²|bytes|src_over/RGBA8888/4096|-|BM_memcpy_background/4096|≥ 0.3×
+RGB888 → RGB565 (time against memcpy of the source)|time|convert_benchmark/RGB888_to_RGB565|convert_benchmark/RGB888_to_RGB565_scalar|BM_memcpy/3|≥ 0.95×
+src-over RGBA8888 onto RGBA8888, 4096²|bytes|src_over/RGBA8888/4096|src_over/RGBA8888_scalar/4096|BM_memcpy_background/4096|≥ 0.3×
 Floyd–Steinberg to 16 colours, 2048²|time|BM_floyd_steinberg_palette16/encoded:0/real_time|-|BM_imagemagick_floyd_steinberg_palette16/iterations:3/manual_time|≥ 10×
 ordered 8×8, 2048²|time|BM_bayer8_rgb/real_time|BM_bayer8_rgb_scalar/real_time|BM_imagemagick_ordered_o8x8/iterations:3/manual_time|≥ 20×
 EOF

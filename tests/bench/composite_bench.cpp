@@ -78,6 +78,7 @@ void src_over(benchmark::State& state, const PixelFormat& fg_format, const Pixel
   options.op = op;
   options.simd = level;
   options.fast_paths = fast;
+  options.convert.threads = 1;  // one core, as memcpy and the naive loop
   std::string path;
   for (auto _ : state) {
     state.PauseTiming();
@@ -114,6 +115,9 @@ BENCHMARK_CAPTURE(src_over, RGBA8888_PRE_general, RGBA8888_PRE, RGBA8888_PRE, Si
 // float-lane kernel (the float route's bytes), random and opaque backgrounds.
 BENCHMARK_CAPTURE(src_over, RGBA8888, RGBA8888, RGBA8888, SimdLevel::Best, true, false)
     ->Arg(2048)
+    ->Arg(4096)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(src_over, RGBA8888_scalar, RGBA8888, RGBA8888, SimdLevel::Scalar, true, false)
     ->Arg(4096)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(src_over, RGBA8888_opaque_bg, RGBA8888, RGBA8888, SimdLevel::Best, true, true)
