@@ -7,6 +7,8 @@
 #include <sstream>
 #include <system_error>
 
+#include "io/atomic_file.hpp"
+
 namespace colourconv::fb {
 namespace {
 
@@ -330,26 +332,18 @@ Result<bool> write_palette_file(const std::filesystem::path& path, const Palette
   if (!format) return format.error();
   Result<std::string> text = format_palette(file, *format);
   if (!text) return text.error();
-  std::filesystem::path temporary = path;
-  temporary += ".tmp";
+  // An exclusive temporary beside the target (io/atomic_file.hpp), never a
+  // fixed name: "P.tmp" could be another user's file, or a symlink to one.
+  Result<io_detail::TempFile> temporary = io_detail::TempFile::create(path);
+  if (!temporary) return temporary.error();
   {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    std::ofstream out(temporary->path(), std::ios::binary);
     if (!out) return Error{path.string() + ": cannot open a temporary file for writing"};
     out << *text;
     out.flush();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      return Error{path.string() + ": writing failed"};
-    }
+    if (!out) return Error{path.string() + ": writing failed"};
   }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    return Error{path.string() + ": cannot rename the temporary file into place: " + ec.message()};
-  }
+  if (Result<bool> committed = temporary->commit(); !committed) return committed.error();
   return true;
 }
 

@@ -223,5 +223,31 @@ TEST(PaletteFiles, FilesAreWrittenWholeAndReadBack) {
                                           "0-255)");
 }
 
+// The temporary is made exclusively under a name of its own: a file or a
+// symlink at "P.tmp" (another user's, in a shared folder) is left alone.
+TEST(PaletteFiles, WritingLeavesAFileOrSymlinkAtTheOldTemporaryNameAlone) {
+  TempDir dir;
+  const fs::path victim = dir.path() / "victim.txt", path = dir.path() / "p.gpl";
+  {
+    std::ofstream v(victim);
+    v << "keep me\n";
+  }
+  fs::create_symlink(victim, path.string() + ".tmp");
+  const PaletteFile f{random_palette(4, 9), "Four", 4, {}};
+  Result<bool> written = write_palette_file(path, f);
+  ASSERT_TRUE(written) << written.error().message;
+  std::ifstream v(victim);
+  std::string line;
+  std::getline(v, line);
+  EXPECT_EQ(line, "keep me");
+  EXPECT_TRUE(fs::is_symlink(path.string() + ".tmp"));
+  EXPECT_EQ(read_palette_file(path)->palette, f.palette);
+  // Nothing else is left beside it.
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    files += fs::is_regular_file(e.symlink_status()) ? 1 : 0;
+  EXPECT_EQ(files, 2u);  // victim.txt and p.gpl
+}
+
 }  // namespace
 }  // namespace colourconv::fb
