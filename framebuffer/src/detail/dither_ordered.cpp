@@ -157,6 +157,29 @@ std::optional<OrderedBytes> ordered_bytes(const RowSource& source, const RowSink
   return b;
 }
 
+using RowFailure = std::optional<std::pair<std::size_t, Error>>;
+
+// Every pixel is on its own: strips of rows run on the workers.
+// `strip(first, last)` does rows [first, last) and gives the row that
+// failed and its error (an index beyond the palette, a streamed row that
+// could not be read), or nothing; the failure reported is the first
+// failing row's, whatever the thread count.
+template <class Strip>
+Result<bool> run_row_strips(std::size_t w, std::size_t h, unsigned threads, Strip strip) {
+  const std::size_t rows_per_strip = strip_rows(w);
+  const std::size_t strips = (h + rows_per_strip - 1) / rows_per_strip;
+  std::mutex failure_mutex;
+  RowFailure failure;
+  run_strips(strips, threads, [&](std::size_t begin, std::size_t end) {
+    RowFailure f = strip(begin * rows_per_strip, std::min(h, end * rows_per_strip));
+    if (!f) return;
+    const std::lock_guard lock(failure_mutex);
+    if (!failure || f->first < failure->first) failure = std::move(f);
+  });
+  if (failure) return failure->second;
+  return true;
+}
+
 }  // namespace
 
 Result<bool> run_ordered(const RowSource& source_plan, const RowSink& sink_plan,
@@ -168,50 +191,31 @@ Result<bool> run_ordered(const RowSource& source_plan, const RowSink& sink_plan,
     if (const std::optional<OrderedBytes> bytes =
             ordered_bytes(source_plan, sink_plan, plan, thresholds)) {
       const ThresholdBytesKernel kernel = find_threshold_bytes_kernel(*simd).kernel;
-      const std::size_t rows_per_strip = strip_rows(w);
-      const std::size_t strips = (h + rows_per_strip - 1) / rows_per_strip;
-      std::mutex failure_mutex;
-      std::optional<std::pair<std::size_t, Error>> failure;
-      run_strips(strips, threads, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t y = begin * rows_per_strip; y < std::min(h, end * rows_per_strip); ++y) {
+      return run_row_strips(w, h, threads, [&](std::size_t first, std::size_t last) -> RowFailure {
+        for (std::size_t y = first; y < last; ++y) {
           const Result<const std::byte*> row = source_plan.row_bytes(y);
-          if (!row) {
-            const std::lock_guard lock(failure_mutex);
-            if (!failure || y < failure->first) failure.emplace(y, row.error());
-            return;
-          }
+          if (!row) return std::pair(y, row.error());
           kernel(reinterpret_cast<const std::uint8_t*>(*row),
                  bytes->boundary.data() + (y % bytes->period) * bytes->row_bytes, bytes->low.data(),
                  bytes->high.data(), reinterpret_cast<std::uint8_t*>(sink_plan.row(y)),
                  bytes->row_bytes);
           sink_plan.row_written(y);
         }
+        return std::nullopt;
       });
-      if (failure) return failure->second;
-      return true;
     }
   bool two = true;
   for (std::size_t c = 0; c < C; ++c) two = two && plan.levels[c].size() == 2;
-  // Every pixel is on its own: strips of rows run on the workers, each with
-  // its own source and sink (they hold row buffers). A failure (an index
-  // beyond the palette) is reported for the first failing row.
-  const std::size_t rows_per_strip = strip_rows(w);
-  const std::size_t strips = (h + rows_per_strip - 1) / rows_per_strip;
-  std::mutex failure_mutex;
-  std::optional<std::pair<std::size_t, Error>> failure;
-  run_strips(strips, threads, [&](std::size_t begin, std::size_t end) {
+  // Each strip with its own source and sink (they hold row buffers).
+  return run_row_strips(w, h, threads, [&](std::size_t first, std::size_t last) -> RowFailure {
     RowSource source = source_plan;
     RowSink sink = sink_plan;
     std::vector<float> wanted(w * C), alpha(source.has_alpha() ? w : 0), t(w);
     std::vector<std::uint16_t> levels(plan.palette ? 0 : w * C);
     std::vector<std::uint8_t> indices(plan.palette ? w : 0);
-    for (std::size_t y = begin * rows_per_strip; y < std::min(h, end * rows_per_strip); ++y) {
+    for (std::size_t y = first; y < last; ++y) {
       Result<bool> ok = source.read(y, wanted.data(), alpha.empty() ? nullptr : alpha.data());
-      if (!ok) {
-        const std::lock_guard lock(failure_mutex);
-        if (!failure || y < failure->first) failure.emplace(y, ok.error());
-        return;
-      }
+      if (!ok) return std::pair(y, ok.error());
       thresholds.fill(y, t.data(), w);
       if (plan.palette) {
         palette_row(*plan.palette, spread, wanted.data(), t.data(), indices.data(), w);
@@ -228,9 +232,8 @@ Result<bool> run_ordered(const RowSource& source_plan, const RowSink& sink_plan,
         levels_row<3>(plan, wanted.data(), t.data(), levels.data(), w);
       sink.write_levels(y, levels.data(), alpha.empty() ? nullptr : alpha.data());
     }
+    return std::nullopt;
   });
-  if (failure) return failure->second;
-  return true;
 }
 
 }  // namespace colourconv::fb::detail
