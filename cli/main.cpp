@@ -1,4 +1,5 @@
 // colourconv: the command-line face of the library.
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string_view>
@@ -96,5 +97,9 @@ int run(int argc, char** argv) {
 }  // namespace colourconv::cli
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) crossed while writing: a failed write
+  // (EFBIG) that the writer reports and cleans up after, not SIGXFSZ, which
+  // would kill the process and leave its temporary file behind.
+  std::signal(SIGXFSZ, SIG_IGN);
   return colourconv::cli::run(argc, argv);
 }

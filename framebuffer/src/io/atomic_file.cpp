@@ -1,11 +1,14 @@
 #include "io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <optional>
 #include <system_error>
 
 namespace colourconv::fb::io_detail {
@@ -22,26 +25,74 @@ std::string system_error_text(int error) {
   return std::generic_category().message(error);
 }
 
+namespace {
+
+// What stands at `target` now: nothing, a regular file (and its permission
+// bits), or something rename() would wrongly replace with a regular file.
+struct Existing {
+  bool regular = false;
+  mode_t mode = 0;
+};
+
+Result<std::optional<Existing>> existing(const std::filesystem::path& target) {
+  struct stat st {};
+  if (::lstat(target.c_str(), &st) != 0) {
+    if (errno == ENOENT) return std::optional<Existing>();
+    return Error{prefix(target) + "cannot look at the existing file: " + system_error_text(errno)};
+  }
+  if (S_ISLNK(st.st_mode))
+    return Error{prefix(target) +
+                 "is a symbolic link; expected a regular file or a new name (name the link's "
+                 "target to write there)"};
+  if (S_ISDIR(st.st_mode)) return Error{prefix(target) + "is a folder; expected a file name"};
+  if (!S_ISREG(st.st_mode))
+    return Error{prefix(target) +
+                 "is not a regular file (a FIFO, device or socket); expected a regular file or "
+                 "a new name"};
+  return std::optional<Existing>(Existing{true, static_cast<mode_t>(st.st_mode & 07777)});
+}
+
+// ".NAME.PID-N.tmp", NAME cut (at a byte, never inside a UTF-8 sequence) so
+// that the whole fits a file name's 255 bytes beside a name that itself does.
+std::string temporary_name(const std::string& name, unsigned n) {
+  std::string suffix = ".";
+  suffix += std::to_string(static_cast<long>(::getpid()));
+  suffix += '-';
+  suffix += std::to_string(n);
+  suffix += ".tmp";
+  constexpr std::size_t kNameMax = 255;
+  std::size_t keep = std::min(name.size(), kNameMax - 1 - suffix.size());
+  while (keep > 0 && keep < name.size() && (static_cast<unsigned char>(name[keep]) & 0xC0) == 0x80)
+    --keep;
+  std::string out(1, '.');
+  out.append(name, 0, keep);
+  out += suffix;
+  return out;
+}
+
+}  // namespace
+
 Result<TempFile> TempFile::create(const std::filesystem::path& target) {
   if (target.filename().empty())
     return Error{prefix(target) + "not a file name; expected a path that ends in a file name"};
   const std::filesystem::path folder = target.parent_path();
-  std::error_code ec;
-  if (std::filesystem::is_directory(target, ec))
-    return Error{prefix(target) + "is a folder; expected a file name"};
+  Result<std::optional<Existing>> there = existing(target);
+  if (!there) return there.error();
   for (int attempt = 0; attempt < 100; ++attempt) {
-    // Appended piece by piece: g++ 12 warns falsely (-Wrestrict) on "." + string.
-    std::string name(1, '.');
-    name += target.filename().string();
-    name += '.';
-    name += std::to_string(static_cast<long>(::getpid()));
-    name += '-';
-    name += std::to_string(counter.fetch_add(1));
-    name += ".tmp";
-    const std::filesystem::path temp = folder.empty() ? std::filesystem::path(name) : folder / name;
+    const std::filesystem::path name = temporary_name(target.filename().string(), counter++);
+    const std::filesystem::path temp = folder.empty() ? name : folder / name;
     const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0) {
+      // A file replaced keeps its permissions (a private 0600 stays private).
+      const bool kept = !*there || ::fchmod(fd, (*there)->mode) == 0;
+      const int error = errno;
       ::close(fd);
+      if (!kept) {
+        std::error_code ignored;
+        std::filesystem::remove(temp, ignored);
+        return Error{prefix(target) + "cannot give the new file the permissions of the old: " +
+                     system_error_text(error)};
+      }
       return TempFile(target, temp);
     }
     if (errno != EEXIST)

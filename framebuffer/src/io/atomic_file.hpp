@@ -14,8 +14,11 @@ namespace colourconv::fb::io_detail {
 
 class TempFile {
  public:
-  // Creates ".NAME.PID-N.tmp" beside `target`, exclusively (O_EXCL), with
-  // the permissions a new file gets (0666 less the umask).
+  // Creates ".NAME.PID-N.tmp" beside `target`, exclusively (O_EXCL), NAME
+  // cut where the whole would pass 255 bytes, with the permissions of the
+  // file it will replace, or for a new one those a new file gets (0666 less
+  // the umask). A symbolic link, FIFO, device, socket or folder at `target`
+  // is refused: renaming onto it would put a regular file in its place.
   static Result<TempFile> create(const std::filesystem::path& target);
 
   TempFile(TempFile&& other) noexcept;

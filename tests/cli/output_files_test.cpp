@@ -1,0 +1,95 @@
+// How the command line replaces an output file: through an exclusive
+// temporary beside it, renamed into place, so that the file keeps its
+// permissions, nothing but a regular file is ever replaced, a name that
+// fits the file system is always writable, and a write that fails — here
+// at a file-size limit — leaves the old file and no temporary behind.
+#include <sys/stat.h>
+
+#include "cli/cli_fixture.hpp"
+
+namespace cli_test {
+namespace {
+
+class OutputFiles : public Cli {
+ protected:
+  // A 64×64 PPM of varied bytes (its PNG does not compress to nothing).
+  fs::path ppm() {
+    std::string data = "P6\n64 64\n255\n";
+    unsigned x = 12345;
+    for (int i = 0; i < 64 * 64 * 3; ++i) {
+      x = x * 1103515245u + 12345u;
+      data += static_cast<char>(x >> 24);
+    }
+    return write("in.ppm", data);
+  }
+  // The scratch folder's names that look like a writer's temporary.
+  std::vector<std::string> temporaries() const {
+    std::vector<std::string> t;
+    for (const std::string& n : files())
+      if (n.ends_with(".tmp")) t.push_back(n);
+    return t;
+  }
+  static unsigned mode_of(const fs::path& p) {
+    struct stat st {};
+    EXPECT_EQ(::lstat(p.c_str(), &st), 0) << p;
+    return st.st_mode & 07777;
+  }
+};
+
+TEST_F(OutputFiles, AReplacedFileKeepsItsPermissions) {
+  const fs::path out = write("out.png", "old");
+  ASSERT_EQ(::chmod(out.c_str(), 0600), 0);
+  const Outcome r = run({"image", ppm().string(), out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_file(out).substr(1, 3), "PNG");
+  EXPECT_EQ(mode_of(out), 0600u);
+  EXPECT_TRUE(temporaries().empty());
+}
+
+// rename() would put a regular file in the place of a symlink, FIFO or
+// device: each is refused in one line, and left as it was.
+TEST_F(OutputFiles, SymlinksAndSpecialFilesAtTheOutputAreRefused) {
+  const fs::path in = ppm(), victim = write("victim.png", "keep me");
+  const fs::path link = dir_ / "link.png", fifo = dir_ / "fifo.png";
+  fs::create_symlink(victim, link);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  for (const fs::path& out : {link, fifo}) {
+    const Outcome r = run({"image", in.string(), out.string()});
+    EXPECT_NE(r.status, 0) << out;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(out.string()), std::string::npos) << r.err;
+  }
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_EQ(read_file(victim), "keep me");
+  EXPECT_TRUE(temporaries().empty());
+}
+
+// A 253-byte name is legal (255 is the limit); the temporary beside it is
+// cut to fit, not refused by the file system.
+TEST_F(OutputFiles, ANameNearTheLimitIsWritten) {
+  const fs::path out = dir_ / (std::string(249, 'n') + ".png");
+  const Outcome r = run({"image", ppm().string(), out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(out));
+  EXPECT_TRUE(temporaries().empty());
+}
+
+// Past `ulimit -f` the write fails (the command ignores SIGXFSZ): one line,
+// a failure status, the old file intact and no temporary left.
+TEST_F(OutputFiles, AFileSizeLimitFailsTheWriteAndKeepsTheOldFile) {
+  const fs::path in = ppm(), out = write("out.png", "old");
+  const std::string command = "ulimit -f 4; exec " + quote(COLOURCONV_EXE) + " image " +
+                              quote(in.string()) + " " + quote(out.string()) + " 2>" +
+                              quote((dir_ / "err").string());
+  const int raw = std::system(("bash -c " + quote(command)).c_str());
+  ASSERT_TRUE(WIFEXITED(raw)) << "killed by signal " << WTERMSIG(raw);
+  EXPECT_NE(WEXITSTATUS(raw), 0);
+  const std::string err = read_file(dir_ / "err");
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_EQ(read_file(out), "old");
+  EXPECT_TRUE(temporaries().empty()) << temporaries().front();
+}
+
+}  // namespace
+}  // namespace cli_test
