@@ -1,4 +1,6 @@
 // colourconv: the command-line face of the library.
+#include <signal.h>
+
 #include <csignal>
 #include <cstdio>
 #include <exception>
@@ -7,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "colourconv/colorimetry/data_credits.hpp"
+#include "colourconv/fb/io/image_file.hpp"
 #include "command.hpp"
 #include "version.hpp"
 
@@ -96,7 +99,24 @@ int run(int argc, char** argv) {
 
 }  // namespace colourconv::cli
 
+namespace {
+
+// Interrupted (Ctrl-C, kill, a closed terminal): the outputs being written
+// are removed, then the signal ends the process as it would have
+// (SA_RESETHAND restored the default action), with its usual status.
+extern "C" void end_on_signal(int signal) {
+  colourconv::fb::remove_unfinished_outputs();
+  std::raise(signal);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  struct sigaction on_signal {};
+  on_signal.sa_handler = end_on_signal;
+  on_signal.sa_flags = SA_RESETHAND;
+  sigemptyset(&on_signal.sa_mask);
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaction(s, &on_signal, nullptr);
   // A file-size limit (ulimit -f) crossed while writing: a failed write
   // (EFBIG) that the writer reports and cleans up after, not SIGXFSZ, which
   // would kill the process and leave its temporary file behind.

@@ -3,7 +3,12 @@
 // permissions, nothing but a regular file is ever replaced, a name that
 // fits the file system is always writable, and a write that fails — here
 // at a file-size limit — leaves the old file and no temporary behind.
+#include <signal.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
 
 #include "cli/cli_fixture.hpp"
 
@@ -89,6 +94,46 @@ TEST_F(OutputFiles, AFileSizeLimitFailsTheWriteAndKeepsTheOldFile) {
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_EQ(read_file(out), "old");
   EXPECT_TRUE(temporaries().empty()) << temporaries().front();
+}
+
+// SIGTERM in the middle of writing a large PNG: the process ends by the
+// signal, as it would have, and its temporary file is gone with it.
+TEST_F(OutputFiles, ASignalDuringTheWriteLeavesNoTemporary) {
+  std::string data = "P6\n3000 3000\n255\n";
+  data.reserve(data.size() + 3000 * 3000 * 3);
+  unsigned x = 99;
+  for (int i = 0; i < 3000 * 3000 * 3; ++i) {
+    x = x * 1103515245u + 12345u;
+    data += static_cast<char>(x >> 24);
+  }
+  const fs::path in = write("big.ppm", data), out = write("out.png", "old");
+  const fs::path err = dir_ / "err";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    if (std::freopen(err.c_str(), "w", stderr) == nullptr) ::_exit(126);
+    ::execl(COLOURCONV_EXE, COLOURCONV_EXE, "image", in.c_str(), out.c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Until the temporary is there (the PNG of 27 MB of noise takes about a
+  // second to compress), then a moment more, then the signal.
+  bool seen = false;
+  int status = 0;
+  for (int i = 0; i < 40000 && !seen; ++i) {
+    seen = !temporaries().empty();
+    if (!seen) {
+      ASSERT_EQ(::waitpid(pid, &status, WNOHANG), 0) << "the run ended before it was signalled";
+      ::usleep(250);
+    }
+  }
+  ASSERT_TRUE(seen);
+  ::usleep(20000);
+  ASSERT_EQ(::kill(pid, SIGTERM), 0);
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
+  EXPECT_TRUE(temporaries().empty()) << temporaries().front();
+  EXPECT_EQ(read_file(out), "old");
 }
 
 }  // namespace

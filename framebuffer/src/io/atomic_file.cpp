@@ -1,6 +1,7 @@
 #include "io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <limits.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -11,10 +12,45 @@
 #include <optional>
 #include <system_error>
 
+#include "colourconv/fb/io/image_file.hpp"
+
 namespace colourconv::fb::io_detail {
 
 namespace {
 std::atomic<unsigned> counter{0};
+
+// The temporaries of the writes in progress, for remove_unfinished_outputs
+// in a signal handler: a slot is claimed with a compare-exchange, its path
+// copied in, then published; a path too long for a slot, or a write beyond
+// the slots, is simply not removed by a signal.
+struct UnfinishedSlot {
+  std::atomic<int> state{0};  // 0 free, 1 being filled or emptied, 2 a path to remove
+  char path[PATH_MAX];
+};
+constexpr std::size_t kUnfinishedSlots = 64;
+UnfinishedSlot unfinished[kUnfinishedSlots];
+
+int register_unfinished(const std::filesystem::path& temp) noexcept {
+  const std::string& p = temp.native();
+  if (p.size() >= PATH_MAX) return -1;
+  for (std::size_t i = 0; i < kUnfinishedSlots; ++i) {
+    int expected = 0;
+    if (!unfinished[i].state.compare_exchange_strong(expected, 1)) continue;
+    std::memcpy(unfinished[i].path, p.c_str(), p.size() + 1);
+    unfinished[i].state.store(2);
+    return static_cast<int>(i);
+  }
+  return -1;
+}
+
+// After the temporary is renamed or removed: a signal that comes before
+// this finds no file at the path (the name was the process's own, made with
+// O_EXCL), and unlink fails harmlessly.
+void unregister_unfinished(int slot) noexcept {
+  if (slot < 0) return;
+  unfinished[static_cast<std::size_t>(slot)].state.store(0);
+}
+
 }  // namespace
 
 std::string prefix(const std::filesystem::path& path) {
@@ -81,7 +117,11 @@ Result<TempFile> TempFile::create(const std::filesystem::path& target) {
   for (int attempt = 0; attempt < 100; ++attempt) {
     const std::filesystem::path name = temporary_name(target.filename().string(), counter++);
     const std::filesystem::path temp = folder.empty() ? name : folder / name;
+    // Listed before it exists, so that no moment of the file goes unlisted
+    // (the name has this process's id: no other file is at it).
+    const int slot = register_unfinished(temp);
     const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0) unregister_unfinished(slot);
     if (fd >= 0) {
       // A file replaced keeps its permissions (a private 0600 stays private).
       const bool kept = !*there || ::fchmod(fd, (*there)->mode) == 0;
@@ -90,10 +130,13 @@ Result<TempFile> TempFile::create(const std::filesystem::path& target) {
       if (!kept) {
         std::error_code ignored;
         std::filesystem::remove(temp, ignored);
+        unregister_unfinished(slot);
         return Error{prefix(target) + "cannot give the new file the permissions of the old: " +
                      system_error_text(error)};
       }
-      return TempFile(target, temp);
+      TempFile made(target, temp);
+      made.slot_ = slot;
+      return made;
     }
     if (errno != EEXIST)
       return Error{prefix(target) + "cannot create a temporary file in '" +
@@ -104,8 +147,12 @@ Result<TempFile> TempFile::create(const std::filesystem::path& target) {
 }
 
 TempFile::TempFile(TempFile&& other) noexcept
-    : target_(std::move(other.target_)), temp_(std::move(other.temp_)), done_(other.done_) {
+    : target_(std::move(other.target_)),
+      temp_(std::move(other.temp_)),
+      done_(other.done_),
+      slot_(other.slot_) {
   other.done_ = true;
+  other.slot_ = -1;
 }
 
 TempFile::~TempFile() {
@@ -117,6 +164,8 @@ void TempFile::discard() noexcept {
   done_ = true;
   std::error_code ec;
   std::filesystem::remove(temp_, ec);
+  unregister_unfinished(slot_);
+  slot_ = -1;
 }
 
 Result<bool> TempFile::commit() {
@@ -137,7 +186,18 @@ Result<bool> TempFile::commit() {
     return Error{prefix(target_) + "cannot move the written file into place: " + ec.message()};
   }
   done_ = true;
+  unregister_unfinished(slot_);
+  slot_ = -1;
   return true;
 }
 
 }  // namespace colourconv::fb::io_detail
+
+namespace colourconv::fb {
+
+void remove_unfinished_outputs() noexcept {
+  for (io_detail::UnfinishedSlot& slot : io_detail::unfinished)
+    if (slot.state.load() == 2) ::unlink(slot.path);
+}
+
+}  // namespace colourconv::fb

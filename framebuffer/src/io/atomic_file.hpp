@@ -37,6 +37,7 @@ class TempFile {
 
   std::filesystem::path target_, temp_;
   bool done_ = false;
+  int slot_ = -1;  // in the table remove_unfinished_outputs() reads, or −1
 };
 
 // "PATH: " for messages.

@@ -136,4 +136,13 @@ PixelFormat unpacked_format(const PixelFormat& format) noexcept;
 Result<WriteReport> write_image(const std::filesystem::path& path, ConstImageView image,
                                 const WriteOptions& options = {});
 
+// Every writer (images, raw dumps, GIF animations, palette files) writes to
+// a temporary file beside its target and renames it into place when done.
+// This removes the temporary files of every write in progress in the
+// process, for a handler of SIGINT, SIGTERM or SIGHUP that is about to end
+// it: async-signal-safe (unlink(2) on paths kept in a fixed table, no
+// allocation, no lock), so it may run at any point of a write. A write
+// whose temporary was removed fails when it comes to rename it.
+void remove_unfinished_outputs() noexcept;
+
 }  // namespace colourconv::fb
