@@ -3,6 +3,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string_view>
 
@@ -117,6 +118,9 @@ int main(int argc, char** argv) {
   on_signal.sa_flags = SA_RESETHAND;
   sigemptyset(&on_signal.sa_mask);
   for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaction(s, &on_signal, nullptr);
+  // A library that ends the process itself (libjpeg's default error exit,
+  // under OpenImageIO's JPEG writer, on a full disk) leaves no temporary.
+  std::atexit(colourconv::fb::remove_unfinished_outputs);
   // A file-size limit (ulimit -f) crossed while writing: a failed write
   // (EFBIG) that the writer reports and cleans up after, not SIGXFSZ, which
   // would kill the process and leave its temporary file behind.

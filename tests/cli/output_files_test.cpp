@@ -80,20 +80,25 @@ TEST_F(OutputFiles, ANameNearTheLimitIsWritten) {
   EXPECT_TRUE(temporaries().empty());
 }
 
-// Past `ulimit -f` the write fails (the command ignores SIGXFSZ): one line,
-// a failure status, the old file intact and no temporary left.
+// Past `ulimit -f` the write fails (the command ignores SIGXFSZ), for every
+// file type: a failure status, the old file intact and no temporary left.
+// (BMP and Targa: OpenImageIO's writers report success, so the file's size
+// is checked; JPEG: libjpeg ends the process itself, with its own line.)
 TEST_F(OutputFiles, AFileSizeLimitFailsTheWriteAndKeepsTheOldFile) {
-  const fs::path in = ppm(), out = write("out.png", "old");
-  const std::string command = "ulimit -f 4; exec " + quote(COLOURCONV_EXE) + " image " +
-                              quote(in.string()) + " " + quote(out.string()) + " 2>" +
-                              quote((dir_ / "err").string());
-  const int raw = std::system(("bash -c " + quote(command)).c_str());
-  ASSERT_TRUE(WIFEXITED(raw)) << "killed by signal " << WTERMSIG(raw);
-  EXPECT_NE(WEXITSTATUS(raw), 0);
-  const std::string err = read_file(dir_ / "err");
-  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
-  EXPECT_EQ(read_file(out), "old");
-  EXPECT_TRUE(temporaries().empty()) << temporaries().front();
+  const fs::path in = ppm();
+  for (const char* type : {"png", "tif", "bmp", "tga", "jpg", "exr", "raw"}) {
+    const fs::path out = write(std::string("out.") + type, "old");
+    const std::string command = "ulimit -f 4; exec " + quote(COLOURCONV_EXE) + " image " +
+                                quote(in.string()) + " " + quote(out.string()) + " 2>" +
+                                quote((dir_ / "err").string());
+    const int raw = std::system(("bash -c " + quote(command)).c_str());
+    ASSERT_TRUE(WIFEXITED(raw)) << type << ": killed by signal " << WTERMSIG(raw);
+    EXPECT_NE(WEXITSTATUS(raw), 0) << type;
+    const std::string err = read_file(dir_ / "err");
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << type << ": " << err;
+    EXPECT_EQ(read_file(out), "old") << type;
+    EXPECT_TRUE(temporaries().empty()) << type << ": " << temporaries().front();
+  }
 }
 
 // SIGTERM in the middle of writing a large PNG: the process ends by the

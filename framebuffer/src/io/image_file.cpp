@@ -688,6 +688,28 @@ Result<bool> ImageWriter::write_rows(const ConstImageView& rows) {
   return true;
 }
 
+namespace {
+
+// At least the header and the rows of uncompressed pixels: BMP's 54 bytes
+// and rows padded to 4 bytes, Targa's 18 and rows as they are.
+Result<bool> check_uncompressed_size(const std::filesystem::path& file,
+                                     const std::filesystem::path& name, FileType type,
+                                     const ConstImageView& pixels) {
+  const std::size_t bytes = pixels.format().bits_per_pixel / 8, w = pixels.width();
+  const std::size_t least = type == FileType::BMP ? 54 + (w * bytes + 3) / 4 * 4 * pixels.height()
+                                                  : 18 + w * bytes * pixels.height();
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec) return Error{prefix(name) + "cannot check the written file: " + ec.message()};
+  if (size < least)
+    return Error{prefix(name) + "the file came out short (" + std::to_string(size) +
+                 " bytes of at least " + std::to_string(least) +
+                 "): the disk is full or a file-size limit was reached"};
+  return true;
+}
+
+}  // namespace
+
 Result<WriteReport> ImageWriter::finish() {
   State& s = *state_;
   if (s.written != s.height)
@@ -732,6 +754,14 @@ Result<WriteReport> ImageWriter::finish() {
     }
   }
   if (!written) return written.error();  // the temporary goes with `temp`
+  // OpenImageIO's BMP and Targa writers report success when their writes
+  // fail (a full disk, a file-size limit): a file shorter than its header
+  // and uncompressed pixels is such a write, and is not committed.
+  if (s.type == FileType::BMP || s.type == FileType::TGA)
+    if (Result<bool> whole =
+            check_uncompressed_size(s.temp->path(), s.path, s.type, std::as_const(*s.whole).view());
+        !whole)
+      return whole.error();
   Result<bool> committed = s.temp->commit();
   if (!committed) return committed.error();
   return s.report;
