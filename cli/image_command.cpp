@@ -633,11 +633,14 @@ int run(const Options& o) {
     take(convert(std::as_const(image).view(), out.view(), with_progress));
   }
 
+  // The palette file is written after the image, so that an image that
+  // fails leaves no palette of it; what could refuse it is checked first.
+  std::optional<PaletteFile> palette_file;
   if (!o.save_palette.empty()) {
     if (!out.palette()) throw InputError("--save-palette: the output has no palette");
-    PaletteFile file;
-    file.palette = *out.palette();
-    take(write_palette_file(o.save_palette, file), o.save_palette);
+    take(palette_file_format(o.save_palette), o.save_palette);
+    palette_file.emplace();
+    palette_file->palette = *out.palette();  // before cycling changes it
   }
 
   // Write: cycling frames, a raw dump, or a file.
@@ -669,6 +672,7 @@ int run(const Options& o) {
     take(writer->write_rows(std::as_const(out).view()));
     report.text("space_tag", take(writer->finish()).space_tag);
   }
+  if (palette_file) take(write_palette_file(o.save_palette, *palette_file), o.save_palette);
   describe(report, "out_", std::as_const(out).view(), o.out);
   if (quality) {
     report.number("mean_delta_e_2000", quality->mean_delta_E_2000);

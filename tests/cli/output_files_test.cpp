@@ -101,6 +101,35 @@ TEST_F(OutputFiles, AFileSizeLimitFailsTheWriteAndKeepsTheOldFile) {
   }
 }
 
+// The palette is written after the image: an image that fails leaves no
+// palette file of it (here at a file-size limit the small palette would
+// pass).
+TEST_F(OutputFiles, AFailedImageLeavesNoPaletteFile) {
+  std::string data = "P6\n256 256\n255\n";
+  unsigned x = 7;
+  for (int i = 0; i < 256 * 256 * 3; ++i) {
+    x = x * 1103515245u + 12345u;
+    data += static_cast<char>(x >> 24);
+  }
+  const fs::path in = write("noise.ppm", data), out = dir_ / "out.png", pal = dir_ / "out.gpl";
+  const std::string command = "ulimit -f 4; exec " + quote(COLOURCONV_EXE) + " image " +
+                              quote(in.string()) + " " + quote(out.string()) +
+                              " --palette 4 --save-palette " + quote(pal.string()) + " 2>" +
+                              quote((dir_ / "err").string());
+  const int raw = std::system(("bash -c " + quote(command)).c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_NE(WEXITSTATUS(raw), 0) << read_file(dir_ / "err");
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(pal));
+  EXPECT_TRUE(temporaries().empty());
+  // Without the limit both are written, the palette the image's own.
+  const Outcome r =
+      run({"image", in.string(), out.string(), "--palette", "4", "--save-palette", pal.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out));
+  EXPECT_NE(read_file(pal).find("GIMP Palette"), std::string::npos);
+}
+
 // SIGTERM in the middle of writing a large PNG: the process ends by the
 // signal, as it would have, and its temporary file is gone with it.
 TEST_F(OutputFiles, ASignalDuringTheWriteLeavesNoTemporary) {
