@@ -656,14 +656,17 @@ int run(const Options& o) {
     if (fs::path(o.out).extension() == ".gif") {
       take(write_gif_animation(o.out, std::as_const(out).view(), palettes, o.delay));
     } else {
+      // All the frames or none: each is renamed into place once every one is written.
       Progress progress("writing frames");
+      ImageFileGroup group;
       for (std::int64_t k = 0; k < frames; ++k) {
         progress.set(static_cast<double>(k) / static_cast<double>(frames));
         out.set_palette(palettes[static_cast<std::size_t>(k)]);
         WriteOptions w;
         w.convert = convert_options;
-        take(write_image(frame_name(o.out, k, frames), std::as_const(out).view(), w));
+        take(group.add(frame_name(o.out, k, frames), std::as_const(out).view(), w));
       }
+      take(group.commit());
     }
     report.count("frames", static_cast<std::uint64_t>(frames));
   } else if (raw_out) {

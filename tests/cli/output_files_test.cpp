@@ -130,6 +130,27 @@ TEST_F(OutputFiles, AFailedImageLeavesNoPaletteFile) {
   EXPECT_NE(read_file(pal).find("GIMP Palette"), std::string::npos);
 }
 
+// Numbered frames of colour cycling stand or fall together: when the third
+// cannot be written (a folder stands at its name), neither of the first two
+// is left.
+TEST_F(OutputFiles, CyclingFramesAreWrittenAllOrNone) {
+  const fs::path in = ppm(), out = dir_ / "frame.png";
+  fs::create_directory(dir_ / "frame-0002.png");
+  const Outcome r = run({"image", in.string(), out.string(), "--palette", "vga16", "--cycle",
+                         "1:15:1", "--frames", "3"});
+  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "frame-0000.png"));
+  EXPECT_FALSE(fs::exists(dir_ / "frame-0001.png"));
+  EXPECT_TRUE(temporaries().empty());
+  fs::remove(dir_ / "frame-0002.png");
+  const Outcome ok = run({"image", in.string(), out.string(), "--palette", "vga16", "--cycle",
+                          "1:15:1", "--frames", "3"});
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  for (const char* name : {"frame-0000.png", "frame-0001.png", "frame-0002.png"})
+    EXPECT_TRUE(fs::is_regular_file(dir_ / name)) << name;
+}
+
 // SIGTERM in the middle of writing a large PNG: the process ends by the
 // signal, as it would have, and its temporary file is gone with it.
 TEST_F(OutputFiles, ASignalDuringTheWriteLeavesNoTemporary) {

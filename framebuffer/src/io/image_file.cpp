@@ -527,6 +527,7 @@ struct ImageWriter::State {
   std::optional<Image> whole;                    // other types: gathered, written at finish
   std::optional<io_detail::RawRowWriter> raw;    // raw dumps
   bool is_raw = false;
+  bool completed = false;  // complete() succeeded: the temporary awaits commit()
 };
 
 ImageWriter::ImageWriter(std::unique_ptr<State> state) : state_(std::move(state)) {}
@@ -711,6 +712,21 @@ Result<bool> check_uncompressed_size(const std::filesystem::path& file,
 }  // namespace
 
 Result<WriteReport> ImageWriter::finish() {
+  Result<WriteReport> report = complete();
+  if (!report) return report;
+  if (state_->is_raw) return report;  // committed as it was completed
+  if (Result<bool> committed = commit(); !committed) return committed.error();
+  return report;
+}
+
+Result<bool> ImageWriter::commit() {
+  State& s = *state_;
+  if (s.is_raw) return Error{prefix(s.path) + "a raw dump is committed as it is completed"};
+  if (!s.completed) return Error{prefix(s.path) + "the file is not complete"};
+  return s.temp->commit();
+}
+
+Result<WriteReport> ImageWriter::complete() {
   State& s = *state_;
   if (s.written != s.height)
     return Error{prefix(s.path) + "only " + std::to_string(s.written) + " of " +
@@ -762,13 +778,16 @@ Result<WriteReport> ImageWriter::finish() {
             check_uncompressed_size(s.temp->path(), s.path, s.type, std::as_const(*s.whole).view());
         !whole)
       return whole.error();
-  Result<bool> committed = s.temp->commit();
-  if (!committed) return committed.error();
+  s.completed = true;
   return s.report;
 }
 
-Result<WriteReport> write_image(const std::filesystem::path& path, ConstImageView image,
-                                const WriteOptions& options) {
+namespace {
+
+// write_image up to the rename: the writer, completed, and its report.
+Result<std::pair<ImageWriter, WriteReport>> write_completed(const std::filesystem::path& path,
+                                                            ConstImageView image,
+                                                            const WriteOptions& options) {
   if (image.data() == nullptr || image.width() == 0)
     return Error{prefix(path) + "the image to write is empty"};
   Result<ImageWriter> writer = ImageWriter::create(path, image.width(), image.height(),
@@ -800,9 +819,35 @@ Result<WriteReport> write_image(const std::filesystem::path& path, ConstImageVie
       if (Result<bool> ok = writer->write_rows(*row); !ok) return ok.error();
     }
   }
-  Result<WriteReport> report = writer->finish();
-  if (report) report->converted = convert_first;
-  return report;
+  Result<WriteReport> report = writer->complete();
+  if (!report) return report.error();
+  report->converted = convert_first;
+  return std::pair(std::move(*writer), *report);
+}
+
+}  // namespace
+
+Result<WriteReport> write_image(const std::filesystem::path& path, ConstImageView image,
+                                const WriteOptions& options) {
+  Result<std::pair<ImageWriter, WriteReport>> done = write_completed(path, image, options);
+  if (!done) return done.error();
+  if (Result<bool> committed = done->first.commit(); !committed) return committed.error();
+  return done->second;
+}
+
+Result<WriteReport> ImageFileGroup::add(const std::filesystem::path& path, ConstImageView image,
+                                        const WriteOptions& options) {
+  Result<std::pair<ImageWriter, WriteReport>> done = write_completed(path, image, options);
+  if (!done) return done.error();
+  pending_.push_back(std::move(done->first));
+  return done->second;
+}
+
+Result<bool> ImageFileGroup::commit() {
+  for (ImageWriter& w : pending_)
+    if (Result<bool> committed = w.commit(); !committed) return committed.error();
+  pending_.clear();
+  return true;
 }
 
 }  // namespace colourconv::fb

@@ -98,11 +98,31 @@ class ImageWriter {
   // After the last row: completes the file and renames it into place.
   // converted is false here; write_image() and convert_stream() set it.
   Result<WriteReport> finish();
+  // finish() in two steps, for files that stand or fall together
+  // (ImageFileGroup): complete() writes the whole file beside its target,
+  // commit() renames it into place. A raw dump is committed by complete().
+  Result<WriteReport> complete();
+  Result<bool> commit();
 
  private:
   struct State;
   explicit ImageWriter(std::unique_ptr<State> state);
   std::unique_ptr<State> state_;
+};
+
+// Image files that stand or fall together (the numbered frames of colour
+// cycling): add() writes each completely beside its target, as write_image
+// does, and none is renamed into place until commit(); destroyed before
+// that — a later add() failed — the group leaves none of them. (A failure
+// within commit(), a rename refused, can still leave the ones before it.)
+class ImageFileGroup {
+ public:
+  Result<WriteReport> add(const std::filesystem::path& path, ConstImageView image,
+                          const WriteOptions& options = {});
+  Result<bool> commit();
+
+ private:
+  std::vector<ImageWriter> pending_;
 };
 
 // Every row of `in` through `plan` into `out`, which must match the plan's
