@@ -297,7 +297,11 @@ int write_separations(const Options& o, ConstImageView image, const DitherOption
   Progress progress("screening plates");
   CMYKPlanes plates = take(screen_CMYK(image, s));
   constexpr char kPlates[] = {'C', 'M', 'Y', 'K'};
+  // All four plates or none. Image files are renamed into place together,
+  // once all four are written (an existing plate survives a failure); raw
+  // dumps are committed one by one, so the ones written go on a failure.
   std::vector<std::string> names;
+  ImageFileGroup group;
   for (int i = 0; i < 4; ++i) {
     const fs::path name = plate_name(o.out, kPlates[i]);
     const ConstImageView plate = std::as_const(plates.planes[static_cast<std::size_t>(i)]).view();
@@ -305,18 +309,19 @@ int write_separations(const Options& o, ConstImageView image, const DitherOption
     if (raw) {
       if (Result<std::size_t> w = write_raw(name, plate); !w) failed = w.error();
     } else {
-      if (Result<WriteReport> w = write_image(name, plate); !w) failed = w.error();
+      if (Result<WriteReport> w = group.add(name, plate); !w) failed = w.error();
     }
     if (failed) {
-      // All four plates or none: the ones already written go.
-      for (const std::string& done : names) {
-        std::error_code ignored;
-        fs::remove(done, ignored);
-      }
+      if (raw)
+        for (const std::string& done : names) {
+          std::error_code ignored;
+          fs::remove(done, ignored);
+        }
       throw InputError(failed->message);
     }
     names.push_back(name.string());
   }
+  if (!raw) take(group.commit());
   report.count("plates", 4);
   report.text("plate_c", names[0]);
   report.text("plate_m", names[1]);

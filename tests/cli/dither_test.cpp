@@ -177,6 +177,21 @@ TEST_F(Dither, SeparationsAreAllOrNothing) {
     EXPECT_FALSE(fs::exists(dir_ / plate)) << plate;
 }
 
+// Plates from an earlier run survive a run that fails: the new ones are
+// renamed into place only once all four are written.
+TEST_F(Dither, AFailedSeparationKeepsTheEarlierPlates) {
+  const fs::path base = dir_ / "plates.png";
+  for (const char* plate : {"plates-C.png", "plates-Y.png", "plates-K.png"})
+    write(plate, std::string("earlier ") + plate);
+  fs::create_directory(dir_ / "plates-M.png");
+  const Outcome r =
+      run({"image", ppm().string(), base.string(), "--dither", "screen", "--separations"});
+  EXPECT_EQ(r.status, 2);
+  for (const char* plate : {"plates-C.png", "plates-Y.png", "plates-K.png"})
+    EXPECT_EQ(read_file(dir_ / plate), std::string("earlier ") + plate);
+  for (const std::string& name : files()) EXPECT_FALSE(name.ends_with(".tmp")) << name;
+}
+
 // --quality-sigma sets the blur of the reported figure (a halftone judged at
 // its cell size scores better than at 1 px); out of range is refused.
 TEST_F(Dither, QualitySigmaSetsTheBlurOfTheFigure) {
