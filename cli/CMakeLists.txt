@@ -11,6 +11,7 @@ add_executable(colourconv
   image_command.cpp
   list_command.cpp
   main.cpp
+  message.cpp
   report.cpp
   spectrum_command.cpp)
 target_include_directories(colourconv PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

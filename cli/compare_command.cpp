@@ -7,6 +7,7 @@
 #include "colourconv/fb/image_difference.hpp"
 #include "colourconv/fb/io/image_file.hpp"
 #include "command.hpp"
+#include "message.hpp"
 
 namespace colourconv::cli {
 namespace {
@@ -26,7 +27,8 @@ int run(const Options& o) {
   const ImageFile test = take(read_image(test_name));
   for (const ImageFile* f : {&ref, &test})
     for (const std::string& note : f->notes)
-      fmt::print(stderr, "colourconv: {}: {}\n", f == &ref ? ref_name : test_name, note);
+      fmt::print(stderr, "colourconv: {}: {}\n", printable(f == &ref ? ref_name : test_name),
+                 printable(note));
   if (ref.image.width() != test.image.width() || ref.image.height() != test.image.height())
     throw InputError(fmt::format("{} is {}x{} but {} is {}x{}: compare needs images of one size",
                                  test_name, test.image.width(), test.image.height(), ref_name,

@@ -33,6 +33,7 @@
 #include "colourconv/models/rgb_space.hpp"
 #include "colourconv/name_table.hpp"
 #include "command.hpp"
+#include "message.hpp"
 
 namespace colourconv::cli {
 namespace {
@@ -412,7 +413,7 @@ int run(const Options& o) {
   const auto print_notes = [&] {
     const std::vector<std::string>& notes = reader->notes();
     for (; notes_printed < notes.size(); ++notes_printed)
-      fmt::print(stderr, "colourconv: {}: {}\n", o.in, notes[notes_printed]);
+      fmt::print(stderr, "colourconv: {}: {}\n", printable(o.in), printable(notes[notes_printed]));
   };
   print_notes();
 

@@ -12,6 +12,7 @@
 #include "colourconv/colorimetry/data_credits.hpp"
 #include "colourconv/fb/io/image_file.hpp"
 #include "command.hpp"
+#include "message.hpp"
 #include "version.hpp"
 
 namespace colourconv::cli {
@@ -43,7 +44,7 @@ std::string version_text() {
 // CLI11 reports errors over several lines and with its own codes; the tool
 // reports one line and exits 2 for every usage error.
 int usage_error(const std::string& message) {
-  fmt::print(stderr, "colourconv: {} (see colourconv --help)\n", message);
+  fmt::print(stderr, "colourconv: {} (see colourconv --help)\n", printable(message));
   return 2;
 }
 
@@ -90,10 +91,10 @@ int run(int argc, char** argv) {
   try {
     return action();
   } catch (const InputError& e) {
-    fmt::print(stderr, "colourconv: {}\n", e.what());
+    fmt::print(stderr, "colourconv: {}\n", printable(e.what()));
     return 2;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "colourconv: {}\n", e.what());
+    fmt::print(stderr, "colourconv: {}\n", printable(e.what()));
     return 1;
   }
 }

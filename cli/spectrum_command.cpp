@@ -14,6 +14,7 @@
 #include "colourconv/models/transfer.hpp"
 #include "command.hpp"
 #include "facts.hpp"
+#include "message.hpp"
 
 namespace colourconv::cli {
 namespace {
@@ -133,7 +134,7 @@ int run(const Options& o) {
     if (!o.emissive) r.pairs("illuminant_extrapolated_nm", spans(t.illuminant_extrapolated));
     reports.push_back(std::move(r));
   }
-  for (const std::string& w : warnings) fmt::print(stderr, "{}\n", w);
+  for (const std::string& w : warnings) fmt::print(stderr, "{}\n", printable(w));
   for (std::size_t i = 0; i < reports.size(); ++i) {
     if (i > 0 && !o.output.json) fmt::print("\n");
     reports[i].write(stdout, o.output);

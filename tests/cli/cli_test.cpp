@@ -58,6 +58,22 @@ std::string perfect_reflector_csv() {
   return csv;
 }
 
+// A message quotes what it was given, but as one printable line: control
+// bytes escaped, and a huge value cut.
+TEST_F(Cli, MessagesAreOnePrintableLine) {
+  const Outcome esc = run({"convert", "srgb", "lab", "\x1b[31mred\rX", "0", "0"});
+  EXPECT_EQ(esc.status, 2);
+  EXPECT_EQ(esc.err.find('\x1b'), std::string::npos) << esc.err;
+  EXPECT_EQ(esc.err.find('\r'), std::string::npos) << esc.err;
+  EXPECT_NE(esc.err.find("\\x1b[31mred\\x0dX"), std::string::npos) << esc.err;
+  EXPECT_EQ(std::count(esc.err.begin(), esc.err.end(), '\n'), 1) << esc.err;
+  const Outcome huge = run({"convert", "srgb", "lab", std::string(100000, 'x'), "0", "0"});
+  EXPECT_EQ(huge.status, 2);
+  EXPECT_LE(huge.err.size(), 1100u);
+  EXPECT_NE(huge.err.find("…"), std::string::npos);
+  EXPECT_EQ(std::count(huge.err.begin(), huge.err.end(), '\n'), 1);
+}
+
 TEST_F(Cli, SpectrumPrintsEveryQuantityOnceAsKeyValueLines) {
   const Outcome r = run({"spectrum", example("orange_reflectance.csv")});
   ASSERT_EQ(r.status, 0) << r.err;

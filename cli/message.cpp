@@ -1,0 +1,30 @@
+#include "message.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+namespace colourconv::cli {
+
+std::string printable(std::string_view message) {
+  std::string out;
+  out.reserve(std::min(message.size(), kMessageBytes) + 8);
+  for (const char c : message) {
+    if (out.size() >= kMessageBytes) {
+      // Cut before a UTF-8 continuation byte would be split from its lead.
+      while (!out.empty() && (static_cast<unsigned char>(out.back()) & 0xC0) == 0x80)
+        out.pop_back();
+      if (!out.empty() && static_cast<unsigned char>(out.back()) >= 0xC0) out.pop_back();
+      out += "…";
+      return out;
+    }
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7F)
+      out += fmt::format("\\x{:02x}", u);
+    else
+      out += c;
+  }
+  return out;
+}
+
+}  // namespace colourconv::cli
