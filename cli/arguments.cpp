@@ -99,4 +99,19 @@ xy resolve_white(std::string_view text, const WhiteObserver& observer) {
   return *white;
 }
 
+CLI::Validator whole_number_at_least(unsigned long long minimum) {
+  return CLI::Validator(
+      [minimum](std::string& text) -> std::string {
+        // Unsigned, so that a seed may take all 64 bits; a sign is refused.
+        unsigned long long value = 0;
+        const char* end = text.data() + text.size();
+        const auto [stop, error] = std::from_chars(text.data(), end, value);
+        if (error == std::errc() && stop == end &&
+            value >= static_cast<unsigned long long>(minimum))
+          return {};
+        return fmt::format("expected a whole number of at least {}, not '{}'", minimum, text);
+      },
+      fmt::format("N ≥ {}", minimum));
+}
+
 }  // namespace colourconv::cli

@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "colourconv/colorimetry/chromaticity.hpp"
 #include "colourconv/colorimetry/illuminant.hpp"
 #include "colourconv/colorimetry/observer.hpp"
@@ -28,6 +30,11 @@ const Observer& parse_observer(std::string_view name, Observer& storage);
 
 // A built-in illuminant by name, or the first value column of a CSV file.
 Illuminant parse_illuminant(std::string_view name);
+
+// A whole number of at least `minimum`, for the options held in unsigned
+// types (whose parse would wrap "-16" round to 2⁶⁴ − 16) and counts that
+// have no 0: "expected a whole number of at least 1, not '-5'".
+CLI::Validator whole_number_at_least(unsigned long long minimum);
 
 inline bool names_a_file(std::string_view name) {
   if (name.size() <= 4) return false;

@@ -714,17 +714,23 @@ Command image_command() {
             ->option_text("FORMAT");
         app.add_option("--stride", o->stride,
                        "Row stride in bytes of a raw output (default: tight)")
+            ->check(whole_number_at_least(0))
             ->option_text("BYTES");
         app.add_option("--scan", o->scan,
                        "Row order of a raw output: linear, interleave:N, zx-spectrum")
             ->option_text("ORDER");
         app.add_flag("--raw", o->raw,
                      "IN is a raw dump, described by --width --height --in-format");
-        app.add_option("--width", o->width, "Width of a raw input")->option_text("PIXELS");
-        app.add_option("--height", o->height, "Height of a raw input")->option_text("PIXELS");
+        app.add_option("--width", o->width, "Width of a raw input")
+            ->check(whole_number_at_least(0))
+            ->option_text("PIXELS");
+        app.add_option("--height", o->height, "Height of a raw input")
+            ->check(whole_number_at_least(0))
+            ->option_text("PIXELS");
         app.add_option("--in-format", o->in_format, "Pixel format of a raw input")
             ->option_text("FORMAT");
         app.add_option("--in-stride", o->in_stride, "Row stride of a raw input (default: tight)")
+            ->check(whole_number_at_least(0))
             ->option_text("BYTES");
         app.add_option("--in-scan", o->in_scan, "Row order of a raw input")->option_text("ORDER");
         app.add_option("--in-palette", o->in_palette, "Palette of an indexed raw input")
@@ -747,6 +753,7 @@ Command image_command() {
                        "Rotate CLUT entries START..END by STEPS a frame (repeatable)")
             ->option_text("START:END:STEPS");
         app.add_option("--frames", o->frames, "Frames of colour cycling to render")
+            ->check(whole_number_at_least(1))  // 0 or −5 is no count, not "not given"
             ->option_text("N");
         app.add_option("--delay", o->delay, "GIF frame delay in centiseconds (default 10)")
             ->option_text("CS")
@@ -800,7 +807,7 @@ Command image_command() {
                 ->option_text("N");
         o->seed_option = app.add_option("--seed", o->seed,
                                         "With --dither blue-noise: the mask's seed (default 1)")
-                             ->check(CLI::NonNegativeNumber)  // strtoull would wrap "-1"
+                             ->check(whole_number_at_least(0))
                              ->option_text("N");
         o->quality_sigma_option =
             app.add_option("--quality-sigma", o->quality_sigma,
@@ -810,6 +817,7 @@ Command image_command() {
         app.add_option("--threads", o->threads,
                        "Worker threads for the pixel work: 0 = every core (the default), 1 = "
                        "this thread only; the output is the same for every count")
+            ->check(whole_number_at_least(0))
             ->option_text("N");
         app.add_flag("--describe", o->describe,
                      "Print format, size, stride, bytes, palette size and space (of IN alone "

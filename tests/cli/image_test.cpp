@@ -285,6 +285,16 @@ TEST_F(Image, BadInputIsOneLineAndLeavesNothing) {
       {"image", in.string(), (dir_ / "x.jpg").string(), "--jpeg-quality", "101"},
       {"image", in.string(), (dir_ / "x.gif").string(), "--palette", "vga16", "--cycle", "2:5:1",
        "--frames", "2", "--delay", "-1"},
+      // Negative sizes are refused, not wrapped round to 2⁶⁴ − 16; no number
+      // of frames is 0 or negative.
+      {"image", in.string(), (dir_ / "x.png").string(), "--raw", "--width", "-16", "--height", "2",
+       "--in-format", "RGB888"},
+      {"image", in.string(), (dir_ / "x.raw").string(), "--stride", "-1"},
+      {"image", in.string(), (dir_ / "x.png").string(), "--threads", "-2"},
+      {"image", in.string(), (dir_ / "x.gif").string(), "--palette", "vga16", "--cycle", "2:5:1",
+       "--frames", "0"},
+      {"image", in.string(), (dir_ / "x.gif").string(), "--palette", "vga16", "--cycle", "2:5:1",
+       "--frames", "-5"},
   };
   for (const auto& args : cases) {
     const Outcome r = run(args);
