@@ -776,6 +776,7 @@ Command image_command() {
                        "--palette or a --format of fewer bits")
             ->option_text("METHOD");
         app.add_option("--levels", o->levels, "Dither to N levels per channel (2-256)")
+            ->check(whole_number_at_least(2))  // 0 is no level count, not "not given"
             ->option_text("N");
         app.add_flag("--serpentine", o->serpentine,
                      "Error diffusion: scan odd rows right to left, the kernel mirrored");
@@ -789,6 +790,7 @@ Command image_command() {
                      "Dither in linear light, keeping the average light (default for error "
                      "diffusion)");
         app.add_option("--halftone", o->halftone, "With --dither halftone: the N of N×N patterns")
+            ->check(whole_number_at_least(1))
             ->option_text("N");
         app.add_option("--screen", o->screen,
                        "With --dither screen: angle in degrees and lines per inch (default 45,60)")

@@ -295,6 +295,8 @@ TEST_F(Image, BadInputIsOneLineAndLeavesNothing) {
        "--frames", "0"},
       {"image", in.string(), (dir_ / "x.gif").string(), "--palette", "vga16", "--cycle", "2:5:1",
        "--frames", "-5"},
+      {"image", in.string(), (dir_ / "x.png").string(), "--dither", "bayer8", "--levels", "0"},
+      {"image", in.string(), (dir_ / "x.png").string(), "--dither", "halftone", "--halftone", "0"},
   };
   for (const auto& args : cases) {
     const Outcome r = run(args);
