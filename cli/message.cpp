@@ -11,7 +11,7 @@ std::string printable(std::string_view message) {
   out.reserve(std::min(message.size(), kMessageBytes) + 8);
   for (const char c : message) {
     if (out.size() >= kMessageBytes) {
-      // Cut before a UTF-8 continuation byte would be split from its lead.
+      // A multi-byte UTF-8 character at the end goes whole: it may be cut.
       while (!out.empty() && (static_cast<unsigned char>(out.back()) & 0xC0) == 0x80)
         out.pop_back();
       if (!out.empty() && static_cast<unsigned char>(out.back()) >= 0xC0) out.pop_back();
