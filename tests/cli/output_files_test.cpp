@@ -17,15 +17,26 @@ namespace {
 
 class OutputFiles : public Cli {
  protected:
-  // A 64×64 PPM of varied bytes (its PNG does not compress to nothing).
-  fs::path ppm() {
-    std::string data = "P6\n64 64\n255\n";
-    unsigned x = 12345;
-    for (int i = 0; i < 64 * 64 * 3; ++i) {
-      x = x * 1103515245u + 12345u;
-      data += static_cast<char>(x >> 24);
+  // A side × side PPM of pseudo-random bytes, whose PNG does not compress
+  // to nothing.
+  fs::path noise_ppm(const std::string& name, int side, unsigned seed) {
+    std::string data = fmt::format("P6\n{} {}\n255\n", side, side);
+    const std::size_t bytes = 3 * static_cast<std::size_t>(side) * static_cast<std::size_t>(side);
+    data.reserve(data.size() + bytes);
+    for (std::size_t i = 0; i < bytes; ++i) {
+      seed = seed * 1103515245u + 12345u;
+      data += static_cast<char>(seed >> 24);
     }
-    return write("in.ppm", data);
+    return write(name, data);
+  }
+  fs::path ppm() { return noise_ppm("in.ppm", 64, 12345); }
+  // colourconv with `args` under `ulimit -f 4` (4 KiB), stderr to "err":
+  // the wait status.
+  int run_with_file_limit(const std::vector<std::string>& args) {
+    std::string command = "ulimit -f 4; exec " + quote(COLOURCONV_EXE);
+    for (const std::string& a : args) command += ' ' + quote(a);
+    command += " 2>" + quote((dir_ / "err").string());
+    return std::system(("bash -c " + quote(command)).c_str());
   }
   // The scratch folder's names that look like a writer's temporary.
   std::vector<std::string> temporaries() const {
@@ -88,10 +99,7 @@ TEST_F(OutputFiles, AFileSizeLimitFailsTheWriteAndKeepsTheOldFile) {
   const fs::path in = ppm();
   for (const char* type : {"png", "tif", "bmp", "tga", "jpg", "exr", "raw"}) {
     const fs::path out = write(std::string("out.") + type, "old");
-    const std::string command = "ulimit -f 4; exec " + quote(COLOURCONV_EXE) + " image " +
-                                quote(in.string()) + " " + quote(out.string()) + " 2>" +
-                                quote((dir_ / "err").string());
-    const int raw = std::system(("bash -c " + quote(command)).c_str());
+    const int raw = run_with_file_limit({"image", in.string(), out.string()});
     ASSERT_TRUE(WIFEXITED(raw)) << type << ": killed by signal " << WTERMSIG(raw);
     EXPECT_NE(WEXITSTATUS(raw), 0) << type;
     const std::string err = read_file(dir_ / "err");
@@ -105,18 +113,10 @@ TEST_F(OutputFiles, AFileSizeLimitFailsTheWriteAndKeepsTheOldFile) {
 // palette file of it (here at a file-size limit the small palette would
 // pass).
 TEST_F(OutputFiles, AFailedImageLeavesNoPaletteFile) {
-  std::string data = "P6\n256 256\n255\n";
-  unsigned x = 7;
-  for (int i = 0; i < 256 * 256 * 3; ++i) {
-    x = x * 1103515245u + 12345u;
-    data += static_cast<char>(x >> 24);
-  }
-  const fs::path in = write("noise.ppm", data), out = dir_ / "out.png", pal = dir_ / "out.gpl";
-  const std::string command = "ulimit -f 4; exec " + quote(COLOURCONV_EXE) + " image " +
-                              quote(in.string()) + " " + quote(out.string()) +
-                              " --palette 4 --save-palette " + quote(pal.string()) + " 2>" +
-                              quote((dir_ / "err").string());
-  const int raw = std::system(("bash -c " + quote(command)).c_str());
+  const fs::path in = noise_ppm("noise.ppm", 256, 7), out = dir_ / "out.png",
+                 pal = dir_ / "out.gpl";
+  const int raw = run_with_file_limit(
+      {"image", in.string(), out.string(), "--palette", "4", "--save-palette", pal.string()});
   ASSERT_TRUE(WIFEXITED(raw));
   EXPECT_NE(WEXITSTATUS(raw), 0) << read_file(dir_ / "err");
   EXPECT_FALSE(fs::exists(out));
@@ -154,14 +154,7 @@ TEST_F(OutputFiles, CyclingFramesAreWrittenAllOrNone) {
 // SIGTERM in the middle of writing a large PNG: the process ends by the
 // signal, as it would have, and its temporary file is gone with it.
 TEST_F(OutputFiles, ASignalDuringTheWriteLeavesNoTemporary) {
-  std::string data = "P6\n3000 3000\n255\n";
-  data.reserve(data.size() + 3000 * 3000 * 3);
-  unsigned x = 99;
-  for (int i = 0; i < 3000 * 3000 * 3; ++i) {
-    x = x * 1103515245u + 12345u;
-    data += static_cast<char>(x >> 24);
-  }
-  const fs::path in = write("big.ppm", data), out = write("out.png", "old");
+  const fs::path in = noise_ppm("big.ppm", 3000, 99), out = write("out.png", "old");
   const fs::path err = dir_ / "err";
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);

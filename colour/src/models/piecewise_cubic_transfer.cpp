@@ -74,10 +74,7 @@ std::pair<std::shared_ptr<PiecewiseCubicTransfer::Table>, int> build_at(
     for (int k = 0; k < kProbes && in_range && fits; ++k) {
       const double t = -0.5 + k / double(kProbes - 1);
       const double exact = f(x_at(t));
-      const float tf = static_cast<float>(t);
-      const float y =
-          table->c0[s] +
-          (table->c0lo[s] + tf * (table->c1[s] + tf * (table->c2[s] + tf * table->c3[s])));
+      const float y = P::cubic(*table, static_cast<std::uint32_t>(s), static_cast<float>(t));
       // At least 2⁻¹⁰⁰, so that c0lo, 2⁻²⁴ of it, is a normal float too.
       in_range =
           std::abs(exact) >= 0x1p-100 && std::abs(exact) <= std::numeric_limits<float>::max() / 2;

@@ -84,9 +84,13 @@ class PiecewiseCubicTransfer {
     const std::uint32_t low = magnitude & ((1u << c.shift) - 1);
     return std::bit_cast<float>((low << c.segments_per_octave_log2) | 0x3F800000u) - 1.5f;
   }
-  static float evaluate(const Table& c, std::uint32_t s, std::uint32_t magnitude) noexcept {
-    const float t = position(c, magnitude);
+  // Segment s's cubic at t, in float: what every value of the segment gets,
+  // and what the builder's probes check.
+  static float cubic(const Table& c, std::uint32_t s, float t) noexcept {
     return c.c0[s] + (c.c0lo[s] + t * (c.c1[s] + t * (c.c2[s] + t * c.c3[s])));
+  }
+  static float evaluate(const Table& c, std::uint32_t s, std::uint32_t magnitude) noexcept {
+    return cubic(c, s, position(c, magnitude));
   }
 
  private:
