@@ -27,8 +27,7 @@ int run(const Options& o) {
   const ImageFile test = take(read_image(test_name));
   for (const ImageFile* f : {&ref, &test})
     for (const std::string& note : f->notes)
-      fmt::print(stderr, "colourconv: {}: {}\n", printable(f == &ref ? ref_name : test_name),
-                 printable(note));
+      fmt::print(stderr, "colourconv: {}\n", printable(note));
   if (ref.image.width() != test.image.width() || ref.image.height() != test.image.height())
     throw InputError(fmt::format("{} is {}x{} but {} is {}x{}: compare needs images of one size",
                                  test_name, test.image.width(), test.image.height(), ref_name,

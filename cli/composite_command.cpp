@@ -138,7 +138,7 @@ int run(const Options& o) {
     fg_image.set_space(d.space);
     if (d.palette) fg_image.set_palette(*d.palette);
     for (const std::string& note : fg_reader->notes())
-      fmt::print(stderr, "colourconv: {}: {}\n", printable(o.files[0]), printable(note));
+      fmt::print(stderr, "colourconv: {}\n", printable(note));
   }
   std::atomic<std::size_t> fg_rows_read{0};
   std::optional<Error> fg_failure;
@@ -181,7 +181,7 @@ int run(const Options& o) {
   };
   ImageReader bg = take(ImageReader::open(bg_name));
   for (const std::string& note : bg.notes())
-    fmt::print(stderr, "colourconv: {}: {}\n", printable(bg_name), printable(note));
+    fmt::print(stderr, "colourconv: {}\n", printable(note));
   const bool with_fg = fg_reader.has_value();
 
   Report report;

@@ -413,7 +413,7 @@ int run(const Options& o) {
   const auto print_notes = [&] {
     const std::vector<std::string>& notes = reader->notes();
     for (; notes_printed < notes.size(); ++notes_printed)
-      fmt::print(stderr, "colourconv: {}: {}\n", printable(o.in), printable(notes[notes_printed]));
+      fmt::print(stderr, "colourconv: {}\n", printable(notes[notes_printed]));
   };
   print_notes();
 

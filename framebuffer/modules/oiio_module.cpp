@@ -17,6 +17,34 @@
 
 #include "io/oiio_module_abi.hpp"
 
+// OpenImageIO 2.4's decode_icc_profile, which every reader of an embedded ICC
+// profile calls from inside ImageInput::open (TIFF, JPEG, PSD, JPEG 2000), reads
+// past the end of the profile when one tag's offset or size is wrong: it
+// checks offset + size in 32 bits, which wraps, and subtracts 8 or 12 from a
+// text tag's size without checking it, so a single bad entry in the tag table
+// is a read gigabytes away and the process ends in SIGSEGV before any pixel is
+// read. (Later releases check each span; the 2.4 series Debian ships does not.)
+//
+// The function only copies the profile's header fields and text tags into
+// "ICCProfile:…" attributes, which colourconv never reads: it takes the
+// profile's bytes from the "ICCProfile" attribute, set before the call, and
+// reads them with Little CMS. So this module defines the function itself, as
+// one that reads nothing. The module is the first object of the group dlopen
+// loads it with, and OpenImageIO calls the function through its PLT, so the
+// dynamic linker binds OpenImageIO's calls to this definition; the
+// command-line tests open a TIFF and a JPEG whose profile has a tag offset of
+// 2³² − 16 to show it. A program that has itself linked OpenImageIO before
+// opening the module keeps OpenImageIO's own definition (it is found first,
+// in the global scope).
+OIIO_NAMESPACE_BEGIN
+__attribute__((visibility("default"))) bool decode_icc_profile(cspan<uint8_t> iccdata,
+                                                               ImageSpec& spec, std::string& error);
+bool decode_icc_profile(cspan<uint8_t> /*iccdata*/, ImageSpec& /*spec*/, std::string& error) {
+  error = "colourconv reads ICC profiles with Little CMS, not here";
+  return false;
+}
+OIIO_NAMESPACE_END
+
 namespace {
 
 namespace oiio = OIIO;
@@ -38,6 +66,30 @@ std::string error_of(const T* object) {
   const std::string global = oiio::geterror();
   if (e.empty()) e = global;
   return one_line(e);
+}
+
+// What a reader said during a read: its first message, with the count of the
+// rest (libtiff says the same thing once per strip), and without the file's
+// name, which OpenImageIO's JPEG reader appends in brackets and the library
+// puts in front.
+std::string read_error_of(oiio::ImageInput& in, std::string_view path) {
+  std::string all = in.geterror();
+  if (all.empty()) all = oiio::geterror();
+  const std::string named = " (\"" + std::string(path) + "\")";
+  for (std::size_t at; (at = all.find(named)) != std::string::npos;) all.erase(at, named.size());
+  std::size_t lines = 0;
+  std::string first;
+  for (std::size_t start = 0; start < all.size();) {
+    std::size_t end = all.find('\n', start);
+    if (end == std::string::npos) end = all.size();
+    if (end > start) {
+      if (lines++ == 0) first = all.substr(start, end - start);
+    }
+    start = end + 1;
+  }
+  first = one_line(first);
+  if (lines > 1) first += "; " + std::to_string(lines - 1) + " more like it";
+  return first;
 }
 
 bool equal_ignoring_case(std::string_view a, std::string_view b) {
@@ -67,6 +119,18 @@ void swap_on_big_endian(unsigned char* data, std::size_t bytes, std::size_t samp
   } else {
     (void)data, (void)bytes, (void)sample_size;
   }
+}
+
+// Whether libjpeg's warnings, which OpenImageIO reports as errors of a read
+// it calls successful, say the data ends before the image does: the rows
+// after that point are not the file's (libjpeg fills them with grey). Its
+// other warnings (jerror.h: extraneous bytes before a marker, a bad Huffman
+// code it resynchronised after, …) are about damage it decoded through. Every
+// other reader reporting an error after a read means pixels it did not read
+// (libtiff's "Read error at scanline …").
+bool jpeg_data_ends_early(std::string_view said) {
+  return said.find("Premature end of JPEG file") != std::string_view::npos ||   // JWRN_JPEG_EOF
+         said.find("premature end of data segment") != std::string_view::npos;  // JWRN_HIT_MARKER
 }
 
 oiio::TypeDesc type_of(colourconv_oiio_sample sample) {
@@ -184,7 +248,7 @@ int read(const char* path, const Reader& reader) {
     // Grey + alpha in float: read as two channels, widen to RGBA.
     std::vector<float> ga(2 * w * h);
     if (!in->read_image(0, 0, 0, channels, type, ga.data()))
-      return reader.fail("cannot read its pixels (" + error_of(in.get()) + ")");
+      return reader.fail("cannot read its pixels (" + read_error_of(*in, path) + ")");
     for (std::size_t y = 0; y < h; ++y) {
       auto* row = reinterpret_cast<float*>(pixels + static_cast<std::ptrdiff_t>(y) * stride);
       for (std::size_t x = 0; x < w; ++x) {
@@ -195,14 +259,20 @@ int read(const char* path, const Reader& reader) {
     }
   } else {
     if (!in->read_image(0, 0, 0, channels, type, pixels, oiio::AutoStride, stride))
-      return reader.fail("cannot read its pixels (" + error_of(in.get()) + ")");
+      return reader.fail("cannot read its pixels (" + read_error_of(*in, path) + ")");
     const std::size_t row_bytes = w * static_cast<std::size_t>(channels) * type.size();
     for (std::size_t y = 0; y < h; ++y)
       swap_on_big_endian(pixels + static_cast<std::ptrdiff_t>(y) * stride, row_bytes, type.size());
   }
-  // A reader may succeed and still have something to say (libjpeg's
-  // "premature end of data", for one).
-  if (in->has_error()) reader.put(colourconv_oiio_note, "OpenImageIO: " + error_of(in.get()));
+  // A read that succeeds may still report what its decoder said on the way.
+  if (in->has_error()) {
+    const std::string said = read_error_of(*in, path);
+    if (format == "jpeg" && !jpeg_data_ends_early(said))
+      reader.put(colourconv_oiio_note, "OpenImageIO: " + said);
+    else
+      return reader.fail("its data ends early or is damaged (" + said +
+                         "); expected a complete file");
+  }
 
   if (const oiio::ParamValue* p = spec.find_attribute("ICCProfile");
       p != nullptr && p->type().basetype == oiio::TypeDesc::UINT8 && p->datasize() > 0)

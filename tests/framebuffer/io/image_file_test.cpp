@@ -485,7 +485,9 @@ TEST(ImageFile, ReadErrorsNameTheFileAndWhatWasExpected) {
     EXPECT_TRUE(starts_with_path(cut.error(), dir / name)) << cut.error().message;
   }
   const Image noisy = test::pattern_image(RGB161616, 200, 200);
-  for (const std::string name : {"cut-rgb.png", "cut.tif", "cut.exr", "cut.tga"}) {
+  // Every type, JPEG included: libjpeg decodes a cut JPEG as far as it goes
+  // and fills the rest with grey, which is not the file's image.
+  for (const std::string name : {"cut-rgb.png", "cut.tif", "cut.exr", "cut.tga", "cut.jpg"}) {
     SCOPED_TRACE(name);
     ASSERT_TRUE(write_image(dir / name, noisy.view()));
     truncate_half(dir / name);
@@ -494,15 +496,8 @@ TEST(ImageFile, ReadErrorsNameTheFileAndWhatWasExpected) {
     EXPECT_TRUE(starts_with_path(cut.error(), dir / name)) << cut.error().message;
     EXPECT_EQ(cut.error().message.find('\n'), std::string::npos);
   }
-  // libjpeg reads a truncated JPEG as far as it goes (grey after that): the
-  // image is returned and a note says what happened.
-  ASSERT_TRUE(write_image(dir / "cut.jpg", noisy.view()));
-  truncate_half(dir / "cut.jpg");
-  Result<ImageFile> jpeg = read_image(dir / "cut.jpg");
-  ASSERT_TRUE(jpeg) << jpeg.error().message;
-  ASSERT_FALSE(jpeg->notes.empty());
-  EXPECT_NE(jpeg->notes.back().find("Premature end of JPEG file"), std::string::npos)
-      << jpeg->notes.back();
+  EXPECT_NE(read_image(dir / "cut.jpg").error().message.find("Premature end of JPEG file"),
+            std::string::npos);
 }
 
 TEST(ImageFile, MoreThanFourChannelsAreNamedAsUnsupported) {

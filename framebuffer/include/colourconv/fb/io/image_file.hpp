@@ -24,7 +24,8 @@
 //      Rec709, AdobeRGB, GammaCorrectedG, …);
 //   6. nothing: sRGB, as browsers and Exif assume.
 // What could not be honoured (a LUT profile approximated, an Exif rotation
-// not applied, a second subimage) is listed in ImageFile::notes.
+// not applied, a second subimage) is listed in ImageFile::notes, each note
+// beginning with the file's name as errors do.
 //
 // Writing (by extension: .png, .tif/.tiff, .jpg/.jpeg, .exr, .bmp, .tga).
 // The pixels are written in the format the type holds natively, else in the
@@ -101,7 +102,7 @@ struct ImageFile {
   std::string format;  // the reader's name: "png", "bmp", "tiff", "jpeg", "openexr", …
   SpaceSource space_source = SpaceSource::Untagged;
   std::string space_detail;        // e.g. "ICC profile 'Display P3'", "sRGB chunk"
-  std::vector<std::string> notes;  // what was approximated, assumed or ignored
+  std::vector<std::string> notes;  // what was approximated, assumed or ignored: "NAME: …"
 };
 
 Result<ImageFile> read_image(const std::filesystem::path& path);

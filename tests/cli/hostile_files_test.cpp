@@ -1,0 +1,136 @@
+// Damaged and hostile input files, run as a user would run them: each is
+// made here from a good file written by colourconv itself, then broken in
+// one place. Whatever the damage, the process must not crash; data that
+// ends early is an error, not a note.
+#include <cstdint>
+#include <cstdio>
+#include <functional>
+
+#include "cli/cli_fixture.hpp"
+
+namespace cli_test {
+namespace {
+
+class HostileFiles : public Cli {
+ protected:
+  // A 64 × 64 PPM of pseudo-random bytes (a file that does not compress to
+  // nothing, so that cutting it loses pixels).
+  fs::path noise_ppm() {
+    std::string data = "P6\n64 64\n255\n";
+    unsigned seed = 2024;
+    for (int i = 0; i < 64 * 64 * 3; ++i) {
+      seed = seed * 1103515245u + 12345u;
+      data += static_cast<char>(seed >> 24);
+    }
+    return write("noise.ppm", data);
+  }
+
+  // `name` written by colourconv from the noise image, tagged Display P3 so
+  // that it embeds an ICC profile: its bytes.
+  std::string tagged(const std::string& name) {
+    const Outcome r =
+        run({"image", noise_ppm().string(), (dir_ / name).string(), "--to", "display-p3"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    return read_file(dir_ / name);
+  }
+
+  static std::uint32_t get32(const std::string& s, std::size_t at) {
+    return static_cast<std::uint32_t>(static_cast<unsigned char>(s[at])) << 24 |
+           static_cast<std::uint32_t>(static_cast<unsigned char>(s[at + 1])) << 16 |
+           static_cast<std::uint32_t>(static_cast<unsigned char>(s[at + 2])) << 8 |
+           static_cast<std::uint32_t>(static_cast<unsigned char>(s[at + 3]));
+  }
+  static void put32(std::string& s, std::size_t at, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i)
+      s[at + static_cast<std::size_t>(i)] = static_cast<char>(v >> (24 - 8 * i));
+  }
+  // Where the embedded profile starts: its signature 'acsp' is at byte 36
+  // of the profile (ICC.1:2010, 7.2.8). TIFF and JPEG store the profile's
+  // bytes as they are (a TIFF tag, APP2 segments), so it can be found and
+  // patched in place.
+  static std::size_t profile_start(const std::string& file) {
+    const std::size_t signature = file.find("acsp");
+    EXPECT_NE(signature, std::string::npos);
+    EXPECT_GE(signature, 36u);
+    return signature - 36;
+  }
+  // Entry `i` of the profile's tag table (after the 128-byte header and
+  // the tag count): signature, offset, size, 4 bytes each.
+  static std::size_t tag_entry(std::size_t profile, std::uint32_t i) {
+    return profile + 132 + 12 * i;
+  }
+};
+
+// OpenImageIO 2.4 decodes an embedded profile's tags inside ImageInput::open
+// and reads wherever a bad tag entry points: before the guard in the
+// OpenImageIO module, each of these ended in SIGSEGV (exit 139). Little CMS
+// then reads the profile as far as it can (here: all but the damaged
+// text), so the file is read as Display P3.
+TEST_F(HostileFiles, ADamagedProfileInATiffOrJpegIsNotACrash) {
+  for (const std::string ext : {"tif", "jpg"}) {
+    const std::string good = tagged("good." + ext);
+    const std::size_t profile = profile_start(good);
+    ASSERT_GT(get32(good, profile + 128), 1u) << "tag count";
+    // The first two tags are the description and the copyright, both
+    // multi-localised text ('mluc').
+    ASSERT_EQ(good.substr(tag_entry(profile, 0), 4), "desc");
+    ASSERT_EQ(good.substr(tag_entry(profile, 1), 4), "cprt");
+    const std::size_t desc = profile + get32(good, tag_entry(profile, 0) + 4);
+    const std::size_t cprt = profile + get32(good, tag_entry(profile, 1) + 4);
+    ASSERT_EQ(good.substr(desc, 4), "mluc");
+    struct Damage {
+      const char* what;
+      std::function<void(std::string&)> apply;
+    };
+    const Damage damages[] = {
+        // The offset wraps round in 32 bits and passes the bounds check.
+        {"tag offset 2^32 - 16",
+         [&](std::string& f) { put32(f, tag_entry(profile, 0) + 4, 0xFFFFFFF0u); }},
+        // A 'text' tag's text is its size − 8 bytes, a 'desc' tag's size − 12:
+        // unchecked, a small size wraps round to 4 GiB.
+        {"text tag of size 0",
+         [&](std::string& f) {
+           f.replace(cprt, 4, "text");
+           put32(f, tag_entry(profile, 1) + 8, 0);
+         }},
+        {"desc tag of size 4",
+         [&](std::string& f) {
+           f.replace(cprt, 4, "desc");
+           put32(f, tag_entry(profile, 1) + 8, 4);
+         }},
+        // mluc: record 0's string offset (at byte 24 of the tag), 2 GiB past it.
+        {"string offset 2^31 - 1", [&](std::string& f) { put32(f, desc + 24, 0x7FFFFFFFu); }},
+    };
+    for (const Damage& d : damages) {
+      std::string bad = good;
+      d.apply(bad);
+      const fs::path in = write("bad." + ext, bad);
+      const Outcome r = run({"image", in.string(), (dir_ / "out.png").string(), "--json"});
+      EXPECT_EQ(r.status, 0) << ext << ", " << d.what << ": " << r.err;
+      if (r.status == 0) EXPECT_EQ(json(r)["in_space"], "display-p3") << ext << ", " << d.what;
+    }
+  }
+}
+
+// A TIFF or JPEG cut in half: OpenImageIO reads what is there and reports the
+// rest as an error of a read it calls successful. That is bad input: exit 2,
+// one line naming the file once, and no output.
+TEST_F(HostileFiles, AFileThatEndsEarlyIsAnError) {
+  const Outcome made = run({"image", noise_ppm().string(), (dir_ / "whole.tif").string()});
+  ASSERT_EQ(made.status, 0) << made.err;
+  ASSERT_EQ(run({"image", (dir_ / "noise.ppm").string(), (dir_ / "whole.jpg").string()}).status, 0);
+  for (const std::string ext : {"tif", "jpg"}) {
+    const std::string whole = read_file(dir_ / ("whole." + ext));
+    const fs::path cut = write("cut." + ext, whole.substr(0, whole.size() / 2));
+    const Outcome r = run({"image", cut.string(), (dir_ / "out.png").string()});
+    EXPECT_EQ(r.status, 2) << ext << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("ends early"), std::string::npos) << r.err;
+    const std::string name = cut.string();
+    EXPECT_EQ(r.err.find(name), r.err.rfind(name)) << "the file is named once: " << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "out.png")) << ext;
+  }
+}
+
+}  // namespace
+}  // namespace cli_test
