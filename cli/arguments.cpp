@@ -9,6 +9,7 @@
 #include "colourconv/colorimetry/spectral_csv.hpp"
 #include "colourconv/colorimetry/tristimulus.hpp"
 #include "colourconv/colorimetry/white_point.hpp"
+#include "colourconv/fb/io/image_file.hpp"
 #include "command.hpp"
 
 namespace colourconv::cli {
@@ -112,6 +113,15 @@ CLI::Validator whole_number_at_least(unsigned long long minimum) {
         return fmt::format("expected a whole number of at least {}, not '{}'", minimum, text);
       },
       fmt::format("N ≥ {}", minimum));
+}
+
+void add_max_pixels_option(CLI::App& app, std::uint64_t& max_pixels) {
+  app.add_option("--max-pixels", max_pixels,
+                 fmt::format("Refuse an input image of more pixels than N, before reading its "
+                             "pixels (default {} = 16384², 1 GiB as 8-bit RGBA)",
+                             fb::ReadLimits::kDefaultMaxPixels))
+      ->check(whole_number_at_least(1))
+      ->option_text("N");
 }
 
 }  // namespace colourconv::cli

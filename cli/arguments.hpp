@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cctype>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -35,6 +36,10 @@ Illuminant parse_illuminant(std::string_view name);
 // types (whose parse would wrap "-16" round to 2⁶⁴ − 16) and counts that
 // have no 0: "expected a whole number of at least 1, not '-5'".
 CLI::Validator whole_number_at_least(unsigned long long minimum);
+
+// --max-pixels N for a command that reads image files: a file whose header
+// claims more pixels is refused before anything is allocated for it.
+void add_max_pixels_option(CLI::App& app, std::uint64_t& max_pixels);
 
 inline bool names_a_file(std::string_view name) {
   if (name.size() <= 4) return false;

@@ -4,6 +4,7 @@
 // quantiser's output against its original.
 #include <fmt/format.h>
 
+#include "arguments.hpp"
 #include "colourconv/fb/image_difference.hpp"
 #include "colourconv/fb/io/image_file.hpp"
 #include "command.hpp"
@@ -16,6 +17,7 @@ using namespace colourconv::fb;
 
 struct Options {
   std::string reference, test;
+  std::uint64_t max_pixels = ReadLimits::kDefaultMaxPixels;
   OutputOptions output;
 };
 
@@ -23,8 +25,8 @@ int run(const Options& o) {
   const std::string& ref_name = o.reference;
   const std::string& test_name = o.test;
   // read_image names the file in its messages.
-  const ImageFile ref = take(read_image(ref_name));
-  const ImageFile test = take(read_image(test_name));
+  const ImageFile ref = take(read_image(ref_name, ReadLimits{o.max_pixels}));
+  const ImageFile test = take(read_image(test_name, ReadLimits{o.max_pixels}));
   for (const ImageFile* f : {&ref, &test})
     for (const std::string& note : f->notes)
       fmt::print(stderr, "colourconv: {}\n", printable(note));
@@ -58,6 +60,7 @@ Command compare_command() {
                            "The image file compared, of REFERENCE's size, in any format")
                 ->type_name("FILE")
                 ->required();
+            add_max_pixels_option(app, o->max_pixels);
             add_output_options(app, o->output);
             app.footer(
                 "Both images are taken to RGB888 in REFERENCE's RGB space (a palette image by "

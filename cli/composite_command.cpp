@@ -33,6 +33,7 @@ struct Options {
   std::string colour;
   bool describe = false;
   unsigned threads = 0;  // 0: every core
+  std::uint64_t max_pixels = ReadLimits::kDefaultMaxPixels;
   OutputOptions output;
 };
 
@@ -132,7 +133,8 @@ int run(const Options& o) {
   std::optional<ImageReader> fg_reader;
   Image fg_image;
   if (!with_colour) {
-    fg_reader.emplace(take(ImageReader::open(o.files[0])));  // the reader names the file
+    fg_reader.emplace(take(
+        ImageReader::open(o.files[0], ReadLimits{o.max_pixels})));  // the reader names the file
     const ImageDescription& d = fg_reader->description();
     fg_image = take(Image::make(fg_reader->width(), fg_reader->height(), d.format));
     fg_image.set_space(d.space);
@@ -179,7 +181,7 @@ int run(const Options& o) {
     if (fg_rows_read.load(std::memory_order_acquire) == SIZE_MAX)
       throw InputError(fg_failure->message);
   };
-  ImageReader bg = take(ImageReader::open(bg_name));
+  ImageReader bg = take(ImageReader::open(bg_name, ReadLimits{o.max_pixels}));
   for (const std::string& note : bg.notes())
     fmt::print(stderr, "colourconv: {}\n", printable(note));
   const bool with_fg = fg_reader.has_value();
@@ -338,6 +340,7 @@ Command composite_command() {
                        "Worker threads: 0 = every core (the default), 1 = this thread only; "
                        "the output is the same for every count")
             ->option_text("N");
+        add_max_pixels_option(app, o->max_pixels);
         app.add_flag("--describe", o->describe,
                      "Print the inputs, the operator, the overlap and the output");
         add_output_options(app, o->output);

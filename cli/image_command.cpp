@@ -51,6 +51,7 @@ struct Options {
   std::string in_format, scan = "linear", in_scan;
   std::size_t in_stride = 0;
   unsigned threads = 0;  // 0: every core
+  std::uint64_t max_pixels = ReadLimits::kDefaultMaxPixels;
   std::string in_palette;
   std::string palette, palette_method = "kmeans", match, save_palette;  // match "": the default
   std::vector<std::string> cycles;
@@ -406,7 +407,7 @@ int run(const Options& o) {
       reader->set_palette(palette_by_name_or_file(o.in_palette));
     }
   } else {
-    reader.emplace(take(ImageReader::open(o.in)));
+    reader.emplace(take(ImageReader::open(o.in, ReadLimits{o.max_pixels})));
     in_layout = take(make_layout(reader->width(), reader->height(), reader->description().format));
   }
   std::size_t notes_printed = 0;
@@ -821,6 +822,7 @@ Command image_command() {
                        "this thread only; the output is the same for every count")
             ->check(whole_number_at_least(0))
             ->option_text("N");
+        add_max_pixels_option(app, o->max_pixels);
         app.add_flag("--describe", o->describe,
                      "Print format, size, stride, bytes, palette size and space (of IN alone "
                      "when OUT is not given)");

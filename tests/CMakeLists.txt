@@ -21,12 +21,13 @@ add_executable(framebuffer_tests ${FRAMEBUFFER_TESTS})
 target_include_directories(framebuffer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                      ${PROJECT_SOURCE_DIR}/framebuffer/src)
 find_package(GIF REQUIRED)  # the GIF test reads its files back with giflib
+find_package(ZLIB REQUIRED)  # the read-limit tests deflate their own PNGs
 # The image-file tests make and check some of their files with OpenImageIO
 # itself, which the library only opens at run time (its module).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TEST_OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 target_link_libraries(framebuffer_tests PRIVATE colourconv::framebuffer GTest::gtest_main GIF::GIF
-                      PkgConfig::TEST_OIIO)
+                      ZLIB::ZLIB PkgConfig::TEST_OIIO)
 target_compile_definitions(framebuffer_tests PRIVATE COLOURCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(framebuffer_tests DISCOVERY_TIMEOUT 60)
 
@@ -45,7 +46,10 @@ file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp
 if(CLI_TESTS)
   add_executable(cli_tests ${CLI_TESTS})
   target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt)
+  # zlib: the hostile-file tests put PNG chunks together themselves.
+  find_package(ZLIB REQUIRED)
+  target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt
+                        ZLIB::ZLIB)
   target_compile_definitions(cli_tests PRIVATE
     COLOURCONV_EXE="$<TARGET_FILE:colourconv>"
     COLOURCONV_OIIO_MODULE="$<TARGET_FILE:colourconv_oiio>"

@@ -2,6 +2,7 @@
 #include "colourconv/name_table.hpp"
 
 #include <charconv>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <new>
@@ -147,22 +148,38 @@ Result<Image> Image::make(std::size_t width, std::size_t height, const PixelForm
   return make(*layout);
 }
 
-Result<Image> Image::make(const ImageLayout& layout) {
+// The storage covers whole strides so that the last row's padding exists
+// too, as it would in a real frame buffer.
+Result<Image> Image::allocate(const ImageLayout& layout, bool clear) {
   Result<ImageLayout> checked =
       make_layout(layout.width, layout.height, layout.format, layout.stride, layout.order);
   if (!checked) return checked.error();
+  const std::size_t bytes = checked->stride * checked->height;
   Image image;
   image.layout_ = *checked;
-  // The storage covers whole strides so that the last row's padding exists
-  // too, as it would in a real frame buffer.
-  const std::size_t bytes = checked->stride * checked->height;
   try {
-    image.storage_.assign(bytes, std::byte{0});
+    if (clear) {
+      image.storage_.assign(bytes, std::byte{0});
+    } else {
+      image.storage_.resize(bytes);
+      const std::size_t row = checked->row_bytes(), stride = checked->stride;
+      if (stride > row)
+        for (std::size_t y = 0; y < checked->height; ++y)
+          std::memset(image.storage_.data() + y * stride + row, 0, stride - row);
+    }
   } catch (const std::bad_alloc&) {
     return Error{"could not allocate " + std::to_string(bytes) + " bytes for a " +
                  describe(layout.width, layout.height, layout.format) + " image"};
   }
   return image;
+}
+
+Result<Image> Image::make(const ImageLayout& layout) {
+  return allocate(layout, true);
+}
+
+Result<Image> Image::make_for_overwrite(const ImageLayout& layout) {
+  return allocate(layout, false);
 }
 
 ImageView Image::view() noexcept {

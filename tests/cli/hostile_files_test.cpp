@@ -2,11 +2,17 @@
 // made here from a good file written by colourconv itself, then broken in
 // one place. Whatever the damage, the process must not crash; data that
 // ends early is an error, not a note.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 
 #include "cli/cli_fixture.hpp"
+#include "png_bytes.hpp"
 
 namespace cli_test {
 namespace {
@@ -53,6 +59,28 @@ class HostileFiles : public Cli {
     EXPECT_NE(signature, std::string::npos);
     EXPECT_GE(signature, 36u);
     return signature - 36;
+  }
+  // run() in a child of its own, so that the peak resident memory (KiB)
+  // getrusage reports for that child's children is this run's alone, not
+  // the largest of every run the test process has waited for.
+  Outcome run_measured(const std::vector<std::string>& args, long& peak_kib) {
+    const fs::path peak_file = dir_ / "peak";
+    const pid_t child = ::fork();
+    if (child == 0) {
+      const Outcome r = run(args);
+      struct rusage usage {};
+      ::getrusage(RUSAGE_CHILDREN, &usage);
+      std::ofstream(peak_file) << usage.ru_maxrss;
+      std::_Exit(r.status);
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    Outcome r;
+    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = read_file(dir_ / "out");
+    r.err = read_file(dir_ / "err");
+    peak_kib = std::stol("0" + read_file(peak_file));
+    return r;
   }
   // Entry `i` of the profile's tag table (after the 128-byte header and
   // the tag count): signature, offset, size, 4 bytes each.
@@ -130,6 +158,94 @@ TEST_F(HostileFiles, AFileThatEndsEarlyIsAnError) {
     EXPECT_EQ(r.err.find(name), r.err.rfind(name)) << "the file is named once: " << r.err;
     EXPECT_FALSE(fs::exists(dir_ / "out.png")) << ext;
   }
+}
+
+// A PNG whose header claims 8000 × 8000 RGB (192 MB) and whose data ends
+// after 400 KB (16 of its rows): quantising needs the whole image, but its
+// memory is taken as rows are decoded, so the failed read costs what the
+// file held. (The image was zero-filled first: the run's peak was over
+// 192 MB.)
+TEST_F(HostileFiles, AFileThatEndsEarlyCostsOnlyWhatItHeld) {
+  const std::uint32_t side = 8000, row = 1 + 3 * side;  // a filter byte, then RGB
+  std::string png = colourconv::test::rgb_png_start(side, side);
+  // One IDAT that claims the whole image, holding a zlib stream (RFC 1950:
+  // 0x78 0x01) of stored deflate blocks (RFC 1951, 3.2.4: a header byte,
+  // LEN, ~LEN, the bytes), one a row, cut after 400 KB.
+  colourconv::test::put_be32(png, row * side + 64 * side);
+  png += "IDAT";
+  png += std::string("\x78\x01", 2);
+  unsigned seed = 7;
+  while (png.size() < 400000) {
+    png += '\0';  // not the final block; stored
+    png += static_cast<char>(row & 0xFF);
+    png += static_cast<char>(row >> 8);
+    png += static_cast<char>(~row & 0xFF);
+    png += static_cast<char>((~row >> 8) & 0xFF);
+    png += '\0';  // the row's filter: none
+    for (std::uint32_t i = 1; i < row; ++i) {
+      seed = seed * 1103515245u + 12345u;
+      png += static_cast<char>(seed >> 24);
+    }
+  }
+  const fs::path cut = write("cut.png", png);
+  long peak = 0;
+  const Outcome r =
+      run_measured({"image", cut.string(), (dir_ / "out.png").string(), "--palette", "16"}, peak);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("cut.png: not a readable PNG"), std::string::npos) << r.err;
+  EXPECT_LT(peak, 96 * 1024) << "peak resident memory (KiB) of the run";
+  EXPECT_FALSE(fs::exists(dir_ / "out.png"));
+}
+
+TEST_F(HostileFiles, MaxPixelsSetsTheLimit) {
+  const fs::path in = noise_ppm();  // 64 × 64 = 4096 pixels
+  const fs::path out = dir_ / "out.png";
+  EXPECT_EQ(run({"image", in.string(), out.string(), "--max-pixels", "4096"}).status, 0);
+  const Outcome over = run({"image", in.string(), out.string(), "--max-pixels", "4095"});
+  EXPECT_EQ(over.status, 2);
+  EXPECT_EQ(over.err, "colourconv: " + in.string() +
+                          ": 64x64 is 4096 pixels, more than the limit of 4095; expected a "
+                          "smaller image, or a higher pixel limit\n");
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"image", in.string(), out.string(), "--max-pixels", "0"},
+        {"compare", in.string(), in.string(), "--max-pixels", "100"},
+        {"composite", in.string(), in.string(), out.string(), "--max-pixels", "100"}}) {
+    const Outcome r = run(args);
+    EXPECT_EQ(r.status, 2) << args[0];
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+// A raw dump's stride is bounded by the file: with two rows or more the file
+// holds every stride but the last; a one-row dump's stride is not allocated
+// (4 GB of padding, before). Bytes after the image are read past with a note.
+TEST_F(HostileFiles, ARawStrideIsBoundedByTheFile) {
+  const fs::path raw = write("in.raw", std::string(768, '\x40'));  // 256 RGB888 pixels
+  const std::vector<std::string> one_row = {"image",    raw.string(),  (dir_ / "out.png").string(),
+                                            "--raw",    "--width",     "256",
+                                            "--height", "1",           "--in-format",
+                                            "RGB888",   "--in-stride", "4000000000"};
+  long peak = 0;
+  const Outcome r = run_measured(one_row, peak);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_LT(peak, 96 * 1024) << "peak resident memory (KiB) of the run";
+  std::vector<std::string> two_rows = one_row;
+  two_rows[5] = "128", two_rows[7] = "2";
+  const Outcome t = run(two_rows);
+  EXPECT_EQ(t.status, 2);
+  EXPECT_NE(t.err.find("is 768 bytes, 4000000384 expected"), std::string::npos) << t.err;
+  // 16 × 16 is the whole file; 16 × 8 leaves 384 bytes.
+  std::vector<std::string> half = one_row;
+  half.resize(10);
+  half[5] = "16", half[7] = "8";
+  const Outcome h = run(half);
+  EXPECT_EQ(h.status, 0) << h.err;
+  EXPECT_EQ(h.err, "colourconv: " + raw.string() +
+                       ": 384 bytes after the image were not read (16x8 RGB888 with stride 48 is "
+                       "384 bytes)\n");
+  half[7] = "16";
+  EXPECT_EQ(run(half).err, "");
 }
 
 }  // namespace

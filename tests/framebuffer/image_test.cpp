@@ -125,6 +125,21 @@ TEST(Image, StorageIsZeroedPaddingIncluded) {
                           [](std::byte b) { return b == std::byte{0}; }));
 }
 
+// make_for_overwrite leaves the pixels to the decoder that writes them all,
+// but clears the padding after every row, which no decoder writes: a raw
+// dump of the image, padding included, is the same from run to run.
+TEST(Image, StorageForOverwriteHasItsPaddingCleared) {
+  auto layout = make_layout(3, 4, RGB888, 16);
+  ASSERT_TRUE(layout);
+  auto image = Image::make_for_overwrite(*layout);
+  ASSERT_TRUE(image);
+  EXPECT_EQ(image->bytes().size(), 64u);
+  for (std::size_t y = 0; y < 4; ++y)
+    for (std::size_t i = 9; i < 16; ++i) EXPECT_EQ(image->bytes()[16 * y + i], std::byte{0}) << y;
+  EXPECT_FALSE(Image::make_for_overwrite(ImageLayout{0, 5, 0, RGB888, {}}));
+  EXPECT_FALSE(Image::make_for_overwrite(ImageLayout{10, 2, 29, RGB888, {}}));
+}
+
 // Storage of 2 MiB or more comes from the huge-page allocator: on a 2 MiB
 // boundary, zeroed like any other, and copied and moved whole.
 TEST(Image, LargeStorageIsOnAHugePageBoundaryZeroedAndCopiedWhole) {

@@ -295,7 +295,9 @@ Result<IccReading> space_from_icc(std::span<const std::byte> bytes) {
   char description[256] = {};
   cmsGetProfileInfoASCII(h, cmsInfoDescription, "en", "US", description, sizeof description);
   reading.description = description;
-  const std::string what = "the ICC profile '" + reading.description + "'";
+  const std::string what = reading.description.empty()
+                               ? std::string("the ICC profile (no description)")
+                               : "the ICC profile '" + reading.description + "'";
   const cmsColorSpaceSignature data = cmsGetColorSpace(h);
   if (data == cmsSigRgbData) return read_rgb(h, context.get(), std::move(reading), what);
   if (data == cmsSigGrayData) return read_grey(h, std::move(reading), what);

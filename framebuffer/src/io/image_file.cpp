@@ -18,6 +18,7 @@
 #include "io/oiio_file.hpp"
 #include "io/png_file.hpp"
 #include "io/raw_file.hpp"
+#include "io/read_limits.hpp"
 #include "io/space_match.hpp"
 
 namespace colourconv::fb {
@@ -58,7 +59,8 @@ std::optional<SpaceFound> space_from_profile(const std::vector<std::byte>& icc,
   if (reading->grey && !pixels.is_grey())
     notes.push_back(prefix(path) + "a grey ICC profile on colour pixels; sRGB primaries assumed");
   return SpaceFound{reading->space, SpaceSource::IccProfile,
-                    "ICC profile '" + reading->description + "'"};
+                    reading->description.empty() ? std::string("ICC profile (no description)")
+                                                 : "ICC profile '" + reading->description + "'"};
 }
 
 std::optional<SpaceFound> space_from_png_chunks(const io_detail::PngColourChunks& c,
@@ -352,17 +354,22 @@ ImageReader::ImageReader(ImageReader&&) noexcept = default;
 ImageReader& ImageReader::operator=(ImageReader&&) noexcept = default;
 ImageReader::~ImageReader() = default;
 
-Result<ImageReader> ImageReader::open(const std::filesystem::path& path) {
+Result<ImageReader> ImageReader::open(const std::filesystem::path& path, const ReadLimits& limits) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     return Error{prefix(path) + "is a folder; expected an image file"};
   unsigned char head[64] = {};
   std::size_t got = 0;
+  std::uint64_t file_bytes = 0;
   {
     std::ifstream in(path, std::ios::binary);
     if (!in) return Error{prefix(path) + "cannot open it: " + system_error_text(errno)};
     in.read(reinterpret_cast<char*>(head), sizeof head);
     got = static_cast<std::size_t>(in.gcount());
+    in.clear();
+    in.seekg(0, std::ios::end);
+    const std::streamoff end = in.tellg();
+    file_bytes = end > 0 ? static_cast<std::uint64_t>(end) : got;
   }
   if (got == 0) return Error{prefix(path) + "empty file; expected an image"};
 
@@ -370,7 +377,8 @@ Result<ImageReader> ImageReader::open(const std::filesystem::path& path) {
   s->path = path;
   std::optional<SpaceFound> found;
   if (io_detail::is_png_signature(head, got)) {
-    Result<std::unique_ptr<io_detail::PngRowReader>> png = io_detail::PngRowReader::open(path);
+    Result<std::unique_ptr<io_detail::PngRowReader>> png =
+        io_detail::PngRowReader::open(path, limits);
     if (!png) return png.error();
     s->png = std::move(*png);
     s->format = "png";
@@ -380,13 +388,15 @@ Result<ImageReader> ImageReader::open(const std::filesystem::path& path) {
     for (const std::string& w : s->png->info().warnings) s->notes.push_back(prefix(path) + w);
     found = space_from_png_chunks(s->png->info().colour, s->png->format(), path, s->notes);
   } else {
+    if (Result<bool> ok = io_detail::check_header_claims(path, head, got, file_bytes, limits); !ok)
+      return ok.error();
     if (io_detail::is_palette_bmp(head, got)) {
       Result<Image> image = io_detail::read_palette_bmp(path);
       if (!image) return image.error();
       s->whole = std::move(*image);
       s->format = "bmp";
     } else {
-      Result<io_detail::OiioRead> r = io_detail::read_with_oiio(path);
+      Result<io_detail::OiioRead> r = io_detail::read_with_oiio(path, limits);
       if (!r) return r.error();
       append(s->notes, std::move(r->notes));
       found = space_from_oiio(*r, path, s->notes);
@@ -426,6 +436,19 @@ Result<ImageReader> ImageReader::open_raw(const std::filesystem::path& path,
   }
   s->description.format = layout.format;
   s->width = layout.width, s->height = layout.height;
+  // Bytes after the image (and its last row's padding) are allowed — a dump
+  // of a larger memory, a trailer — but said: they are also what a wrong
+  // width, format or stride leaves over.
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  const ImageLayout laid =
+      *make_layout(layout.width, layout.height, layout.format, layout.stride, layout.order);
+  const std::uint64_t used = offset + laid.stride * laid.height;
+  if (!ec && size > used)
+    s->notes.push_back(prefix(path) + std::to_string(size - used) +
+                       " bytes after the image were not read (" + describe_layout(laid) +
+                       (offset != 0 ? " at offset " + std::to_string(offset) : std::string()) +
+                       " is " + std::to_string(used - offset) + " bytes)");
   return ImageReader(std::move(s));
 }
 
@@ -493,7 +516,8 @@ Result<Image> ImageReader::read_rest() {
     s.whole.reset();
     return image;
   }
-  Result<Image> image = Image::make(s.width, s.height - s.next, s.description.format);
+  Result<Image> image = Image::make_for_overwrite(
+      ImageLayout{s.width, s.height - s.next, 0, s.description.format, {}});
   if (!image) return Error{prefix(s.path) + image.error().message};
   image->set_space(s.description.space);
   if (s.description.palette) image->set_palette(*s.description.palette);
@@ -501,8 +525,8 @@ Result<Image> ImageReader::read_rest() {
   return image;
 }
 
-Result<ImageFile> read_image(const std::filesystem::path& path) {
-  Result<ImageReader> reader = ImageReader::open(path);
+Result<ImageFile> read_image(const std::filesystem::path& path, const ReadLimits& limits) {
+  Result<ImageReader> reader = ImageReader::open(path, limits);
   if (!reader) return reader.error();
   Result<Image> image = reader->read_rest();
   if (!image) return image.error();

@@ -12,6 +12,7 @@
 #include "io/atomic_file.hpp"
 #include "io/module_loader.hpp"
 #include "io/oiio_module_abi.hpp"
+#include "io/read_limits.hpp"
 
 namespace colourconv::fb::io_detail {
 
@@ -96,6 +97,7 @@ std::optional<PixelFormat> format_for(const colourconv_oiio_layout& l) {
 // What the module's calls during a read build up.
 struct Reading {
   const std::filesystem::path& path;
+  const ReadLimits& limits;
   OiioRead out;
   std::string module_error;
   std::optional<Error> error;  // ours, which wins over the module's
@@ -147,8 +149,13 @@ unsigned char* pixels(void* context, const colourconv_oiio_layout* layout,
              std::to_string(layout->sample) + ")");
       return nullptr;
     }
-    Result<Image> image = Image::make(static_cast<std::size_t>(layout->width),
-                                      static_cast<std::size_t>(layout->height), *format);
+    const auto width = static_cast<std::size_t>(layout->width),
+               height = static_cast<std::size_t>(layout->height);
+    if (Result<bool> ok = check_pixel_limit(r.path, width, height, r.limits); !ok) {
+      r.error = ok.error();
+      return nullptr;
+    }
+    Result<Image> image = Image::make_for_overwrite(ImageLayout{width, height, 0, *format, {}});
     if (!image) {
       r.fail(image.error().message);
       return nullptr;
@@ -177,10 +184,10 @@ void put_error(void* context, const char* data, std::size_t size) noexcept {
 
 }  // namespace
 
-Result<OiioRead> read_with_oiio(const std::filesystem::path& path) {
+Result<OiioRead> read_with_oiio(const std::filesystem::path& path, const ReadLimits& limits) {
   Result<const colourconv_oiio_module*> module = need_module(path, reading_what(path));
   if (!module) return module.error();
-  Reading r{path, {}, {}, {}};
+  Reading r{path, limits, {}, {}, {}};
   const colourconv_oiio_reader reader{&r, put, pixels, chromaticities};
   const std::string file = path.string();
   const bool ok = (*module)->read(file.c_str(), &reader) != 0;

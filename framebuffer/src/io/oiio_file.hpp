@@ -19,6 +19,7 @@
 
 #include "colourconv/colorimetry/chromaticity.hpp"
 #include "colourconv/fb/image.hpp"
+#include "colourconv/fb/io/image_file.hpp"
 #include "colourconv/result.hpp"
 
 namespace colourconv::fb::io_detail {
@@ -37,7 +38,9 @@ struct OiioRead {
 // alpha) RGBA8888/16161616/16F/32F, pre-multiplied where the file's alpha
 // is associated (OpenEXR always; TIFF when its ExtraSamples says so). Other
 // sample types (32-bit integers, doubles, signed) are read as float.
-Result<OiioRead> read_with_oiio(const std::filesystem::path& path);
+// An image over `limits` is refused once its header is read, before its
+// pixels are allocated.
+Result<OiioRead> read_with_oiio(const std::filesystem::path& path, const ReadLimits& limits);
 
 struct OiioWrite {
   std::string format;                               // "tiff", "jpeg", "openexr", "bmp", "targa"

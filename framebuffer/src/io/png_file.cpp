@@ -1,6 +1,7 @@
 #include "io/png_file.hpp"
 
 #include <png.h>
+#include <sys/stat.h>
 
 #include <cerrno>
 #include <csetjmp>
@@ -12,6 +13,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/png_idat.hpp"
+#include "io/read_limits.hpp"
 
 // libpng reports errors by longjmp. Every function below that calls setjmp
 // holds only trivially destructible locals, and all C++ objects live in the
@@ -236,7 +238,8 @@ struct PngRowReader::State {
 PngRowReader::PngRowReader(std::unique_ptr<State> state) : state_(std::move(state)) {}
 PngRowReader::~PngRowReader() = default;
 
-Result<std::unique_ptr<PngRowReader>> PngRowReader::open(const std::filesystem::path& path) {
+Result<std::unique_ptr<PngRowReader>> PngRowReader::open(const std::filesystem::path& path,
+                                                         const ReadLimits& limits) {
   auto state = std::make_unique<State>();
   state->path = path;
   Result<File> file = open_for_reading(path);
@@ -248,6 +251,17 @@ Result<std::unique_ptr<PngRowReader>> PngRowReader::open(const std::filesystem::
   png_infop info = state->reader.info();
   if (!read_header(png, info, state->file.get())) return Error{read_failure(path, state->messages)};
   PngInfo header = collect_info(png, info, {});
+  if (Result<bool> ok = check_pixel_limit(path, header.width, header.height, limits); !ok)
+    return ok.error();
+  struct stat st {};
+  if (::fstat(::fileno(state->file.get()), &st) == 0 && S_ISREG(st.st_mode)) {
+    const unsigned bits = static_cast<unsigned>(png_get_channels(png, info)) *
+                          static_cast<unsigned>(header.bit_depth);
+    if (Result<bool> ok = check_deflate_bound(path, header.width, header.height, bits,
+                                              static_cast<std::uint64_t>(st.st_size));
+        !ok)
+      return ok.error();
+  }
 
   std::optional<Palette> palette;
   if (header.palette) {
@@ -317,7 +331,7 @@ Result<std::unique_ptr<PngRowReader>> PngRowReader::open(const std::filesystem::
   state->row_bytes = layout->row_bytes();
   state->depth = depth;
   if (passes > 1) {
-    Result<Image> whole = Image::make(*layout);
+    Result<Image> whole = Image::make_for_overwrite(*layout);
     if (!whole) return Error{prefix(path) + whole.error().message};
     state->whole = std::move(*whole);
   }

@@ -20,6 +20,7 @@
 
 #include "colourconv/colorimetry/chromaticity.hpp"
 #include "colourconv/fb/image.hpp"
+#include "colourconv/fb/io/image_file.hpp"
 #include "colourconv/result.hpp"
 
 namespace colourconv::fb::io_detail {
@@ -58,7 +59,11 @@ struct PngImage {
 // passes cover the image) and served from memory.
 class PngRowReader {
  public:
-  static Result<std::unique_ptr<PngRowReader>> open(const std::filesystem::path& path);
+  // Refuses, before anything is allocated for the pixels, a PNG over the
+  // limit or whose header claims more image data than its bytes can inflate
+  // to (read_limits.hpp).
+  static Result<std::unique_ptr<PngRowReader>> open(const std::filesystem::path& path,
+                                                    const ReadLimits& limits = {});
   ~PngRowReader();
   PngRowReader(const PngRowReader&) = delete;
   PngRowReader& operator=(const PngRowReader&) = delete;

@@ -55,7 +55,7 @@ Result<File> open_raw_file(const std::filesystem::path& path, const ImageLayout&
     return Error{path.string() + " is " + std::to_string(size) + " bytes, " +
                  std::to_string(needed) + " expected for " + describe_layout(*layout) +
                  (offset != 0 ? " at offset " + std::to_string(offset) : std::string())};
-  if (offset != 0 && std::fseek(file.get(), static_cast<long>(offset), SEEK_SET) != 0)
+  if (offset != 0 && ::fseeko(file.get(), static_cast<off_t>(offset), SEEK_SET) != 0)
     return Error{prefix(path) + "cannot seek to offset " + std::to_string(offset) + ": " +
                  system_error_text(errno)};
   return file;
@@ -70,7 +70,6 @@ Result<RawRows> RawRows::open(const std::filesystem::path& path, const ImageLayo
   r.file_ = std::move(*file);
   r.layout_ = *make_layout(requested.width, requested.height, requested.format, requested.stride,
                            requested.order);
-  r.padding_.resize(r.layout_.stride - r.layout_.row_bytes());
   return r;
 }
 
@@ -78,9 +77,11 @@ Result<bool> RawRows::read_row(std::byte* row) {
   const std::size_t bytes = layout_.row_bytes();
   if (std::fread(row, 1, bytes, file_.get()) != bytes)
     return Error{prefix(path_) + "read error: " + system_error_text(errno)};
-  // The padding after every row but the last (which the file need not hold).
-  if (++next_ < layout_.height && !padding_.empty() &&
-      std::fread(padding_.data(), 1, padding_.size(), file_.get()) != padding_.size())
+  // The padding after every row but the last (which the file need not
+  // hold), skipped: a stride can be as large as the file.
+  const std::size_t padding = layout_.stride - bytes;
+  if (++next_ < layout_.height && padding != 0 &&
+      ::fseeko(file_.get(), static_cast<off_t>(padding), SEEK_CUR) != 0)
     return Error{prefix(path_) + "read error: " + system_error_text(errno)};
   return true;
 }
@@ -122,8 +123,13 @@ Result<Image> read_raw(const std::filesystem::path& path, const ImageLayout& req
                        std::uint64_t offset) {
   Result<File> file = io_detail::open_raw_file(path, requested, offset);
   if (!file) return file.error();
-  Result<Image> image = Image::make(*make_layout(
-      requested.width, requested.height, requested.format, requested.stride, requested.order));
+  // A one-row image's stride says nothing about its pixels: it is not
+  // allocated (a stride of 4 GB on a one-row dump would be 4 GB of padding).
+  // With more rows the file holds every stride but the last, so the image
+  // is no larger than the file and one stride.
+  ImageLayout layout = *make_layout(requested.width, requested.height, requested.format,
+                                    requested.height == 1 ? 0 : requested.stride, requested.order);
+  Result<Image> image = Image::make_for_overwrite(layout);
   if (!image) return Error{prefix(path) + image.error().message};
   // The whole strides where the file has them (the last row's padding too).
   std::error_code ec;

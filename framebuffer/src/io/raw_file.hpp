@@ -39,7 +39,6 @@ class RawRows {
   File file_;
   ImageLayout layout_;
   std::size_t next_ = 0;
-  std::vector<std::byte> padding_;
 };
 
 class RawRowWriter {

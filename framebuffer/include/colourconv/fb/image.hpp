@@ -141,6 +141,10 @@ class Image {
   static Result<Image> make(std::size_t width, std::size_t height, const PixelFormat& format,
                             std::size_t stride = 0, ScanOrder order = {});
   static Result<Image> make(const ImageLayout& layout);
+  // For a decoder that writes every pixel: the pixel bytes are left as
+  // allocated (only the padding after each row is cleared), so the memory
+  // is taken page by page as rows are written rather than all at once.
+  static Result<Image> make_for_overwrite(const ImageLayout& layout);
 
   ImageView view() noexcept;
   ConstImageView view() const noexcept;
@@ -158,6 +162,8 @@ class Image {
   void set_palette(Palette palette) { palette_ = std::move(palette); }
 
  private:
+  static Result<Image> allocate(const ImageLayout& layout, bool clear);
+
   ImageLayout layout_;
   std::vector<std::byte, PageAllocator<std::byte>> storage_;
   std::shared_ptr<const RgbSpace> space_;  // null: sRGB

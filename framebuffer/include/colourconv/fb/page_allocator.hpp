@@ -5,12 +5,14 @@
 // fault measured 9 µs — writing a fresh 4 MiB image cost more in faults than
 // decoding the PNG it came from — and a huge page a twentieth of that per
 // byte. Smaller buffers, and systems without the advice, get operator new's
-// memory. The memory of an allocation is not cleared (std::vector clears
-// what it value-initialises).
+// memory. The memory of an allocation is not cleared, and a std::vector
+// with this allocator does not clear what it resizes to either.
 #pragma once
 
 #include <cstddef>
 #include <new>
+#include <type_traits>
+#include <utility>
 
 namespace colourconv::fb {
 
@@ -32,6 +34,18 @@ struct PageAllocator {
   }
   void deallocate(T* p, std::size_t n) noexcept {
     detail::deallocate_pixel_bytes(p, n * sizeof(T));
+  }
+  // A value-less construct default-initialises, so that resize() leaves the
+  // bytes untouched: a decoder's image costs memory only as its rows are
+  // written, and a file that claims more rows than it holds fails before
+  // its size in pages is touched. (Image::make clears its storage itself.)
+  template <typename U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
   }
 
   template <typename U>

@@ -77,7 +77,7 @@ struct IccReading {
   bool builtin = false;            // space is one of rgb_space_by_name's built-ins
   bool matrix_shaper = false;      // false: approximated from a LUT-based profile
   bool grey = false;               // a grey profile: sRGB primaries and white assumed
-  std::string description;         // the profile's 'desc' tag
+  std::string description;         // the profile's 'desc' tag; empty when it has none
   xy red, green, blue, white;      // as recovered from the profile, before matching
   std::vector<std::string> notes;  // what was approximated or assumed
 };

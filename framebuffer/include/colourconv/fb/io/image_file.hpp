@@ -105,7 +105,21 @@ struct ImageFile {
   std::vector<std::string> notes;  // what was approximated, assumed or ignored: "NAME: …"
 };
 
-Result<ImageFile> read_image(const std::filesystem::path& path);
+// What a reader accepts before it allocates anything for an image. A file's
+// header can claim any size — a 65-byte PNG can claim 40000 × 40000 pixels —
+// so the claim is checked first: against max_pixels, and against the file's
+// own size where the format bounds one by the other (a PNG's image data is
+// at most 1032 times its deflated bytes; an uncompressed BMP or Targa holds
+// every row). The image's memory is then taken as its rows are decoded, so
+// a file that ends early costs only what it held. Raw dumps are bounded by
+// their file: its size must cover the layout, whatever the count.
+struct ReadLimits {
+  // 2²⁸ = 16384²: 1 GiB as RGBA8888, 4 GiB as RGBA32F.
+  static constexpr std::uint64_t kDefaultMaxPixels = std::uint64_t{1} << 28;
+  std::uint64_t max_pixels = kDefaultMaxPixels;  // width × height
+};
+
+Result<ImageFile> read_image(const std::filesystem::path& path, const ReadLimits& limits = {});
 
 struct WriteOptions {
   std::optional<FileType> type;  // default: from the extension

@@ -30,8 +30,8 @@ namespace colourconv::fb {
 
 class ImageReader {
  public:
-  // An image file (read_image's types and colour-space rules).
-  static Result<ImageReader> open(const std::filesystem::path& path);
+  // An image file (read_image's types, colour-space rules and limits).
+  static Result<ImageReader> open(const std::filesystem::path& path, const ReadLimits& limits = {});
   // A raw dump of `layout` from `offset` bytes in (read_raw's rules); sRGB
   // and without a palette until told.
   static Result<ImageReader> open_raw(const std::filesystem::path& path, const ImageLayout& layout,

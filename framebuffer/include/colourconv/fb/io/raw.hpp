@@ -24,7 +24,9 @@ namespace colourconv::fb {
 
 // Reads `layout` (stride 0 = tightly packed) from `offset` bytes into the
 // file. The file must hold at least offset + layout.size_bytes() bytes;
-// more is allowed (a dump of a larger memory, a trailer) and not read. The
+// more is allowed (a dump of a larger memory, a trailer) and not read
+// (ImageReader::open_raw says so in a note). A one-row image gets a tight
+// stride whatever the layout's: its padding holds nothing. The
 // image is sRGB (set_space / set_palette to say otherwise; an indexed image
 // needs a palette before it is converted).
 Result<Image> read_raw(const std::filesystem::path& path, const ImageLayout& layout,
