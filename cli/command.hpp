@@ -18,17 +18,28 @@ namespace colourconv::cli {
 struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+// The system failed the command (a read or write error, a full disk, a
+// refused permission, memory): one line on stderr, exit status 1, as for
+// any other exception.
+struct SystemError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
-// The value of a Result, or an InputError carrying its message.
+[[noreturn]] inline void fail(const Error& e) {
+  if (e.kind == ErrorKind::System) throw SystemError(e.message);
+  throw InputError(e.message);
+}
+
+// The value of a Result, or the error its kind calls for, carrying its message.
 template <typename T>
 T take(Result<T> r) {
-  if (!r) throw InputError(r.error().message);
+  if (!r) fail(r.error());
   return std::move(r).value();
 }
 // The same, the message prefixed with `where` (e.g. the file name).
 template <typename T>
 T take(Result<T> r, const std::string& where) {
-  if (!r) throw InputError(where + ": " + r.error().message);
+  if (!r) fail(r.error().prefixed(where + ": "));
   return std::move(r).value();
 }
 

@@ -178,8 +178,7 @@ int run(const Options& o) {
     for (std::size_t got = fg_rows_read.load(std::memory_order_acquire); got < rows;
          got = fg_rows_read.load(std::memory_order_acquire))
       fg_rows_read.wait(got, std::memory_order_acquire);
-    if (fg_rows_read.load(std::memory_order_acquire) == SIZE_MAX)
-      throw InputError(fg_failure->message);
+    if (fg_rows_read.load(std::memory_order_acquire) == SIZE_MAX) fail(*fg_failure);
   };
   ImageReader bg = take(ImageReader::open(bg_name, ReadLimits{o.max_pixels}));
   for (const std::string& note : bg.notes())

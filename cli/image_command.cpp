@@ -319,7 +319,7 @@ int write_separations(const Options& o, ConstImageView image, const DitherOption
           std::error_code ignored;
           fs::remove(done, ignored);
         }
-      throw InputError(failed->message);
+      fail(*failed);
     }
     names.push_back(name.string());
   }

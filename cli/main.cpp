@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <new>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -59,7 +60,10 @@ int run(int argc, char** argv) {
       "colourconv"};
   app.require_subcommand(0, 1);
   app.set_version_flag("--version", version_text, "Print the version and the data credits");
-  app.footer("Errors go to stderr as one line; the exit status is 2 for bad usage or input.");
+  app.footer(
+      "Errors go to stderr as one line; the exit status is 2 for bad usage or input (a value, a "
+      "file's contents, a file that does not exist), 1 when the system fails the command (a read "
+      "or write error, a full disk, a refused permission, memory).");
 
   // Only the command being run declares its options (the image command alone
   // declares dozens, which would cost every run); the others are there by
@@ -93,7 +97,10 @@ int run(int argc, char** argv) {
   } catch (const InputError& e) {
     fmt::print(stderr, "colourconv: {}\n", printable(e.what()));
     return 2;
-  } catch (const std::exception& e) {
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr, "colourconv: out of memory\n");
+    return 1;
+  } catch (const std::exception& e) {  // SystemError and every other failure
     fmt::print(stderr, "colourconv: {}\n", printable(e.what()));
     return 1;
   }

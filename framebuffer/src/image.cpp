@@ -169,7 +169,8 @@ Result<Image> Image::allocate(const ImageLayout& layout, bool clear) {
     }
   } catch (const std::bad_alloc&) {
     return Error{"could not allocate " + std::to_string(bytes) + " bytes for a " +
-                 describe(layout.width, layout.height, layout.format) + " image"};
+                     describe(layout.width, layout.height, layout.format) + " image",
+                 ErrorKind::System};
   }
   return image;
 }

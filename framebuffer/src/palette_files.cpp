@@ -1,6 +1,7 @@
 #include "colourconv/fb/palette_files.hpp"
 
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cstdio>
 #include <fstream>
@@ -317,7 +318,7 @@ Result<PaletteFile> read_palette_file(const std::filesystem::path& path) {
   Result<PaletteFileFormat> format = palette_file_format(path);
   if (!format) return format.error();
   std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path.string() + ": cannot open the file for reading"};
+  if (!in) return system_error(path.string() + ": cannot open the file for reading", errno);
   std::ostringstream text;
   text << in.rdbuf();
   const std::string s = std::move(text).str();
@@ -338,10 +339,11 @@ Result<bool> write_palette_file(const std::filesystem::path& path, const Palette
   if (!temporary) return temporary.error();
   {
     std::ofstream out(temporary->path(), std::ios::binary);
-    if (!out) return Error{path.string() + ": cannot open a temporary file for writing"};
+    if (!out)
+      return system_error(path.string() + ": cannot open a temporary file for writing", errno);
     out << *text;
     out.flush();
-    if (!out) return Error{path.string() + ": writing failed"};
+    if (!out) return system_error(path.string() + ": writing failed", errno);
   }
   if (Result<bool> committed = temporary->commit(); !committed) return committed.error();
   return true;

@@ -248,5 +248,20 @@ TEST_F(HostileFiles, ARawStrideIsBoundedByTheFile) {
   EXPECT_EQ(run(half).err, "");
 }
 
+// Exit status 2 is bad input, a file that does not exist included; 1 is the
+// system's failure (a file-size limit, a missing module: OutputFiles and
+// Module).
+TEST_F(HostileFiles, AMissingFileOrFolderIsBadInput) {
+  const fs::path in = noise_ppm();
+  const Outcome missing =
+      run({"image", (dir_ / "nothing.png").string(), (dir_ / "o.png").string()});
+  EXPECT_EQ(missing.status, 2) << missing.err;
+  const Outcome folder = run({"image", in.string(), (dir_ / "no" / "o.png").string()});
+  EXPECT_EQ(folder.status, 2) << folder.err;
+  EXPECT_NE(folder.err.find("No such file or directory"), std::string::npos) << folder.err;
+  const Outcome spectrum = run({"spectrum", (dir_ / "nothing.csv").string()});
+  EXPECT_EQ(spectrum.status, 2) << spectrum.err;
+}
+
 }  // namespace
 }  // namespace cli_test

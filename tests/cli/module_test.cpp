@@ -60,7 +60,7 @@ TEST_F(Module, FilesThatNeedOpenImageIoFailInOneLineNamingTheModule) {
   const ScopedEnv path("COLOURCONV_MODULE_PATH", empty.string());
   const fs::path in = ppm();
   const Outcome r = run({"image", in.string(), (dir_ / "x.png").string()});
-  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.status, 1) << "a part of the installation missing is not bad input";
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find(in.string() +
                        ": reading PPM needs the OpenImageIO module libcolourconv-oiio.so: " +
@@ -68,7 +68,7 @@ TEST_F(Module, FilesThatNeedOpenImageIoFailInOneLineNamingTheModule) {
             std::string::npos)
       << r.err;
   const Outcome w = run({"image", png(), (dir_ / "x.tif").string()});
-  EXPECT_EQ(w.status, 2);
+  EXPECT_EQ(w.status, 1);
   EXPECT_EQ(std::count(w.err.begin(), w.err.end(), '\n'), 1) << w.err;
   EXPECT_NE(w.err.find("x.tif: writing TIFF needs the OpenImageIO module libcolourconv-oiio.so: "),
             std::string::npos)
@@ -110,7 +110,7 @@ TEST_F(Module, ABrokenModuleIsReportedNotSkipped) {
   fs::copy_file(COLOURCONV_OIIO_MODULE, mods / "libcolourconv-oiio.so");
   const ScopedEnv path("COLOURCONV_MODULE_PATH", bad.string() + ":" + mods.string());
   const Outcome r = run({"image", ppm().string(), (dir_ / "x.png").string()});
-  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.status, 1);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("needs the OpenImageIO module libcolourconv-oiio.so: " +
                        (bad / "libcolourconv-oiio.so").string()),

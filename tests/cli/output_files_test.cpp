@@ -101,7 +101,7 @@ TEST_F(OutputFiles, AFileSizeLimitFailsTheWriteAndKeepsTheOldFile) {
     const fs::path out = write(std::string("out.") + type, "old");
     const int raw = run_with_file_limit({"image", in.string(), out.string()});
     ASSERT_TRUE(WIFEXITED(raw)) << type << ": killed by signal " << WTERMSIG(raw);
-    EXPECT_NE(WEXITSTATUS(raw), 0) << type;
+    EXPECT_EQ(WEXITSTATUS(raw), 1) << type << ": a failed write is the system's, not bad input";
     const std::string err = read_file(dir_ / "err");
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << type << ": " << err;
     EXPECT_EQ(read_file(out), "old") << type;

@@ -7,15 +7,37 @@
 #pragma once
 
 #include <cassert>
+#include <cstdint>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 
 namespace colourconv {
 
+// Whose the failure is, which the command line's exit status tells apart.
+enum class ErrorKind : std::uint8_t {
+  BadInput,  // an argument or an input is wrong (a value, a file's contents, a name)
+  System,    // the system failed the operation: a read or write error, a full disk,
+             // a permission refused, memory exhausted, a part of the installation missing
+};
+
 struct Error {
   std::string message;  // one line: what was wrong, where, what was expected
+  ErrorKind kind = ErrorKind::BadInput;
+
+  // The same error with `context` ("photo.png: ") in front of its message.
+  Error prefixed(std::string_view context) const {
+    return Error{std::string(context) + message, kind};
+  }
 };
+
+// `message` + ": " + strerror(error), of the kind the errno says: a path
+// that names nothing, or not a file or folder where one is needed (ENOENT,
+// ENOTDIR, EISDIR, ENAMETOOLONG, ELOOP), is bad input; anything else — an
+// I/O error, a full disk or quota, a read-only file system, a refused
+// permission, no memory or descriptors — is the system's.
+Error system_error(std::string message, int error);
 
 template <typename T>
 class [[nodiscard]] Result {

@@ -2,6 +2,7 @@
 
 #include "colourconv/colorimetry/spectrum.hpp"
 
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -167,10 +168,10 @@ Result<SpectralTable> load_spectral_csv(const std::string& path) {
     return parse_spectral_csv(text, "<stdin>");
   }
   std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{fmt::format("{}: cannot open file for reading", path)};
+  if (!in) return system_error(path + ": cannot open file for reading", errno);
   std::ostringstream buffer;
   buffer << in.rdbuf();
-  if (in.bad()) return Error{fmt::format("{}: read error", path)};
+  if (in.bad()) return system_error(path + ": read error", errno);
   return parse_spectral_csv(buffer.str(), path);
 }
 

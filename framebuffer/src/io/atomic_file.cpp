@@ -74,7 +74,7 @@ Result<std::optional<Existing>> existing(const std::filesystem::path& target) {
   struct stat st {};
   if (::lstat(target.c_str(), &st) != 0) {
     if (errno == ENOENT) return std::optional<Existing>();
-    return Error{prefix(target) + "cannot look at the existing file: " + system_error_text(errno)};
+    return system_error(prefix(target) + "cannot look at the existing file", errno);
   }
   if (S_ISLNK(st.st_mode))
     return Error{prefix(target) +
@@ -131,19 +131,20 @@ Result<TempFile> TempFile::create(const std::filesystem::path& target) {
         std::error_code ignored;
         std::filesystem::remove(temp, ignored);
         unregister_unfinished(slot);
-        return Error{prefix(target) + "cannot give the new file the permissions of the old: " +
-                     system_error_text(error)};
+        return system_error(prefix(target) + "cannot give the new file the permissions of the old",
+                            error);
       }
       TempFile made(target, temp);
       made.slot_ = slot;
       return made;
     }
     if (errno != EEXIST)
-      return Error{prefix(target) + "cannot create a temporary file in '" +
-                   (folder.empty() ? std::string(".") : folder.string()) +
-                   "': " + system_error_text(errno)};
+      return system_error(prefix(target) + "cannot create a temporary file in '" +
+                              (folder.empty() ? std::string(".") : folder.string()) + "'",
+                          errno);
   }
-  return Error{prefix(target) + "cannot find an unused temporary file name beside it"};
+  return Error{prefix(target) + "cannot find an unused temporary file name beside it",
+               ErrorKind::System};
 }
 
 TempFile::TempFile(TempFile&& other) noexcept
@@ -175,15 +176,14 @@ Result<bool> TempFile::commit() {
     const int error = errno;
     if (fd >= 0) ::close(fd);
     discard();
-    return Error{prefix(target_) +
-                 "cannot flush the written file to disk: " + system_error_text(error)};
+    return system_error(prefix(target_) + "cannot flush the written file to disk", error);
   }
   ::close(fd);
   std::error_code ec;
   std::filesystem::rename(temp_, target_, ec);
   if (ec) {
     discard();
-    return Error{prefix(target_) + "cannot move the written file into place: " + ec.message()};
+    return system_error(prefix(target_) + "cannot move the written file into place", ec.value());
   }
   done_ = true;
   unregister_unfinished(slot_);

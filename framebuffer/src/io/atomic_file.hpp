@@ -44,5 +44,6 @@ class TempFile {
 std::string prefix(const std::filesystem::path& path);
 // strerror(errno) as a string.
 std::string system_error_text(int error);
+using colourconv::system_error;  // result.hpp
 
 }  // namespace colourconv::fb::io_detail

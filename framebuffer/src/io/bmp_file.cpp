@@ -69,7 +69,7 @@ bool is_palette_bmp(const unsigned char* b, std::size_t size) {
 
 Result<Image> read_palette_bmp(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{prefix(path) + "cannot open it: " + system_error_text(errno)};
+  if (!in) return system_error(prefix(path) + "cannot open it", errno);
   const std::vector<unsigned char> file((std::istreambuf_iterator<char>(in)),
                                         std::istreambuf_iterator<char>());
   if (in.bad()) return Error{prefix(path) + "read error"};
@@ -118,7 +118,7 @@ Result<Image> read_palette_bmp(const std::filesystem::path& path) {
                                      : bits == 4 ? INDEXED4
                                                  : INDEXED8);
   Result<Image> image = Image::make(w, h, format);
-  if (!image) return Error{prefix(path) + image.error().message};
+  if (!image) return image.error().prefixed(prefix(path));
   const std::size_t row = image->layout().row_bytes();
   const ImageView v = image->view();
   for (std::size_t y = 0; y < h; ++y) {
@@ -138,7 +138,7 @@ Result<Image> read_palette_bmp(const std::filesystem::path& path) {
   }
   if (!grey) {
     Result<Palette> palette = Palette::make(std::move(colours));
-    if (!palette) return Error{prefix(path) + palette.error().message};
+    if (!palette) return palette.error().prefixed(prefix(path));
     image->set_palette(std::move(*palette));
   }
   return image;
@@ -203,12 +203,10 @@ Result<bool> write_palette_bmp(const std::filesystem::path& file_path,
     out.resize(start + static_cast<std::size_t>(stored_row), 0);
   }
   std::FILE* file = std::fopen(file_path.c_str(), "wb");
-  if (file == nullptr)
-    return Error{prefix(name) + "cannot open it for writing: " + system_error_text(errno)};
+  if (file == nullptr) return system_error(prefix(name) + "cannot open it for writing", errno);
   const bool wrote = std::fwrite(out.data(), 1, out.size(), file) == out.size();
   const int error = errno;
-  if (std::fclose(file) != 0 || !wrote)
-    return Error{prefix(name) + "write error: " + system_error_text(error)};
+  if (std::fclose(file) != 0 || !wrote) return system_error(prefix(name) + "write error", error);
   return true;
 }
 

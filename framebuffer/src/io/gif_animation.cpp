@@ -19,8 +19,9 @@ struct GifCloser {
   }
 };
 
+// giflib fails a write only on the file (the frames are checked first).
 Error gif_error(const std::filesystem::path& path, const char* what, int code) {
-  return Error{io_detail::prefix(path) + what + ": " + GifErrorString(code)};
+  return Error{io_detail::prefix(path) + what + ": " + GifErrorString(code), ErrorKind::System};
 }
 
 // The index of the pixel at x in a row of an indexed format.

@@ -26,7 +26,7 @@ namespace colourconv::fb {
 namespace {
 
 using io_detail::prefix;
-using io_detail::system_error_text;
+using io_detail::system_error;
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -363,7 +363,7 @@ Result<ImageReader> ImageReader::open(const std::filesystem::path& path, const R
   std::uint64_t file_bytes = 0;
   {
     std::ifstream in(path, std::ios::binary);
-    if (!in) return Error{prefix(path) + "cannot open it: " + system_error_text(errno)};
+    if (!in) return system_error(prefix(path) + "cannot open it", errno);
     in.read(reinterpret_cast<char*>(head), sizeof head);
     got = static_cast<std::size_t>(in.gcount());
     in.clear();
@@ -518,7 +518,7 @@ Result<Image> ImageReader::read_rest() {
   }
   Result<Image> image = Image::make_for_overwrite(
       ImageLayout{s.width, s.height - s.next, 0, s.description.format, {}});
-  if (!image) return Error{prefix(s.path) + image.error().message};
+  if (!image) return image.error().prefixed(prefix(s.path));
   image->set_space(s.description.space);
   if (s.description.palette) image->set_palette(*s.description.palette);
   if (Result<bool> ok = read_rows(image->view()); !ok) return ok.error();
@@ -576,9 +576,9 @@ Result<ImageWriter> ImageWriter::create(const std::filesystem::path& path, std::
                  " is out of range; expected 1 to 100"};
   const Palette* palette = image.format.is_indexed() ? image.palette.get() : nullptr;
   Result<PixelFormat> target = file_pixel_format(type, image.format, palette);
-  if (!target) return Error{prefix(path) + target.error().message};
+  if (!target) return target.error().prefixed(prefix(path));
   if (Result<ImageLayout> layout = make_layout(width, height, *target); !layout)
-    return Error{prefix(path) + layout.error().message};
+    return layout.error().prefixed(prefix(path));
 
   // The space the file's values are in.
   RgbSpace space = image.space;
@@ -616,7 +616,7 @@ Result<ImageWriter> ImageWriter::create(const std::filesystem::path& path, std::
       const bool grey = target->is_grey();
       Result<std::vector<std::byte>> icc =
           icc_profile_from_space(space, grey ? IccData::Grey : IccData::RGB);
-      if (!icc) return Error{prefix(path) + icc.error().message};
+      if (!icc) return icc.error().prefixed(prefix(path));
       if (type == FileType::PNG) {
         png_tag.icc = std::move(*icc);
         png_tag.icc_name = icc_chunk_name(space.name);
@@ -649,7 +649,7 @@ Result<ImageWriter> ImageWriter::create(const std::filesystem::path& path, std::
     s->png = std::move(*png);
   } else {
     Result<Image> whole = Image::make(width, height, *target);
-    if (!whole) return Error{prefix(path) + whole.error().message};
+    if (!whole) return whole.error().prefixed(prefix(path));
     whole->set_space(space);
     if (s->stored.palette) whole->set_palette(*s->stored.palette);
     s->whole = std::move(*whole);
@@ -673,7 +673,7 @@ Result<ImageWriter> ImageWriter::create_raw(const std::filesystem::path& path,
     s->raw.emplace(std::move(*raw));
   } else {
     Result<Image> whole = Image::make(layout);
-    if (!whole) return Error{prefix(path) + whole.error().message};
+    if (!whole) return whole.error().prefixed(prefix(path));
     s->whole = std::move(*whole);
   }
   return ImageWriter(std::move(s));
@@ -697,7 +697,7 @@ Result<bool> ImageWriter::write_rows(const ConstImageView& rows) {
     return Error{prefix(s.path) + "rows given that the image does not have"};
   if (s.stored.format.is_indexed())
     if (Result<bool> ok = check_indices(rows, s.written); !ok)
-      return Error{prefix(s.path) + ok.error().message};
+      return ok.error().prefixed(prefix(s.path));
   Result<bool> ok = true;
   if (s.png) {
     ok = s.png->write_rows(rows);
@@ -725,11 +725,12 @@ Result<bool> check_uncompressed_size(const std::filesystem::path& file,
                                                   : 18 + w * bytes * pixels.height();
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(file, ec);
-  if (ec) return Error{prefix(name) + "cannot check the written file: " + ec.message()};
+  if (ec) return system_error(prefix(name) + "cannot check the written file", ec.value());
   if (size < least)
     return Error{prefix(name) + "the file came out short (" + std::to_string(size) +
-                 " bytes of at least " + std::to_string(least) +
-                 "): the disk is full or a file-size limit was reached"};
+                     " bytes of at least " + std::to_string(least) +
+                     "): the disk is full or a file-size limit was reached",
+                 ErrorKind::System};
   return true;
 }
 
@@ -824,11 +825,11 @@ Result<std::pair<ImageWriter, WriteReport>> write_completed(const std::filesyste
                              !same_encoding(stored.space, image.space());
   if (convert_first) {
     Result<Image> dst = Image::make(image.width(), image.height(), stored.format);
-    if (!dst) return Error{prefix(path) + dst.error().message};
+    if (!dst) return dst.error().prefixed(prefix(path));
     dst->set_space(stored.space);
     if (stored.palette) dst->set_palette(*stored.palette);
     Result<ConvertReport> c = convert(image, dst->view(), options.convert);
-    if (!c) return Error{prefix(path) + c.error().message};
+    if (!c) return c.error().prefixed(prefix(path));
     converted = std::move(*dst);
     pixels = std::as_const(*converted).view();
   }

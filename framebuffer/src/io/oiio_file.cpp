@@ -45,7 +45,8 @@ Result<const colourconv_oiio_module*> need_module(const std::filesystem::path& n
   const Result<const colourconv_oiio_module*>& m = oiio_module();
   if (m) return *m;
   return Error{prefix(name) + what + " needs the OpenImageIO module " + kOiioModuleFile + ": " +
-               m.error().message};
+                   m.error().message,
+               ErrorKind::System};
 }
 
 // The file type a read is for, as the user would name it: the known one of
@@ -157,7 +158,7 @@ unsigned char* pixels(void* context, const colourconv_oiio_layout* layout,
     }
     Result<Image> image = Image::make_for_overwrite(ImageLayout{width, height, 0, *format, {}});
     if (!image) {
-      r.fail(image.error().message);
+      r.error = image.error().prefixed(prefix(r.path));
       return nullptr;
     }
     r.out.image = std::move(*image);
@@ -251,7 +252,8 @@ Result<bool> write_with_oiio(const std::filesystem::path& file, const std::files
       how.jpeg_quality};
   std::string error;
   const colourconv_oiio_error_sink sink{&error, put_error};
-  if ((*module)->write(&writing, &sink) == 0) return Error{prefix(name) + error};
+  // The pixels and the format are checked above: what fails now is the file.
+  if ((*module)->write(&writing, &sink) == 0) return Error{prefix(name) + error, ErrorKind::System};
   return true;
 }
 

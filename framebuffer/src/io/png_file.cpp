@@ -180,7 +180,7 @@ bool write_chunks(png_structp png, const std::vector<std::span<const std::uint8_
 
 Result<File> open_for_reading(const std::filesystem::path& path) {
   File file(std::fopen(path.c_str(), "rb"));
-  if (!file) return Error{prefix(path) + "cannot open it: " + system_error_text(errno)};
+  if (!file) return system_error(prefix(path) + "cannot open it", errno);
   return file;
 }
 
@@ -278,7 +278,7 @@ Result<std::unique_ptr<PngRowReader>> PngRowReader::open(const std::filesystem::
           plte[i].red, plte[i].green, plte[i].blue,
           i < trans_count && trans != nullptr ? trans[i] : png_byte{255}};
     Result<Palette> made = Palette::make(std::move(colours));
-    if (!made) return Error{prefix(path) + made.error().message};
+    if (!made) return made.error().prefixed(prefix(path));
     palette = std::move(*made);
   }
 
@@ -320,7 +320,7 @@ Result<std::unique_ptr<PngRowReader>> PngRowReader::open(const std::filesystem::
     return Error{prefix(path) + "PNG colour type " + std::to_string(png_get_color_type(png, info)) +
                  " is not one of 0, 2, 3, 4, 6"};
   Result<ImageLayout> layout = make_layout(header.width, header.height, *format);
-  if (!layout) return Error{prefix(path) + layout.error().message};
+  if (!layout) return layout.error().prefixed(prefix(path));
   const int passes = start_rows(png, info, key, wide);
   if (passes == 0) return Error{read_failure(path, state->messages)};
   if (png_get_rowbytes(png, info) != layout->row_bytes())
@@ -332,7 +332,7 @@ Result<std::unique_ptr<PngRowReader>> PngRowReader::open(const std::filesystem::
   state->depth = depth;
   if (passes > 1) {
     Result<Image> whole = Image::make_for_overwrite(*layout);
-    if (!whole) return Error{prefix(path) + whole.error().message};
+    if (!whole) return whole.error().prefixed(prefix(path));
     state->whole = std::move(*whole);
   }
   std::unique_ptr<PngRowReader> r(new PngRowReader(std::move(state)));
@@ -395,7 +395,7 @@ Result<PngImage> read_png(const std::filesystem::path& path) {
   if (!reader) return reader.error();
   PngRowReader& r = **reader;
   Result<Image> image = Image::make(r.info().width, r.info().height, r.format());
-  if (!image) return Error{prefix(path) + image.error().message};
+  if (!image) return image.error().prefixed(prefix(path));
   if (Result<bool> ok = r.read_rows(image->view()); !ok) return ok.error();
   if (Result<bool> ok = r.finish(); !ok) return ok.error();
   if (r.palette()) image->set_palette(*r.palette());
@@ -454,8 +454,7 @@ Result<std::unique_ptr<PngRowWriter>> PngRowWriter::create(const std::filesystem
   state->name = name;
   state->width = width, state->height = height;
   state->file.reset(std::fopen(file_path.c_str(), "wb"));
-  if (!state->file)
-    return Error{prefix(name) + "cannot open it for writing: " + system_error_text(errno)};
+  if (!state->file) return system_error(prefix(name) + "cannot open it for writing", errno);
   if (!state->writer.ok()) return Error{prefix(name) + "libpng cannot start (out of memory)"};
   const WriteArgs args{state->file.get(),
                        static_cast<png_uint_32>(width),
@@ -468,7 +467,8 @@ Result<std::unique_ptr<PngRowWriter>> PngRowWriter::create(const std::filesystem
                        trans,
                        trans_size};
   if (!write_header(state->writer.png(), state->writer.info(), &args))
-    return Error{prefix(name) + "cannot write the PNG (libpng: " + state->messages.error + ")"};
+    return Error{prefix(name) + "cannot write the PNG (libpng: " + state->messages.error + ")",
+                 ErrorKind::System};
   // libpng's default filtering: none for palettes and bit depths below 8.
   const std::size_t bits = f.bits_per_pixel;
   state->idat.emplace((width * bits + 7) / 8, bits / 8, height,
@@ -485,9 +485,11 @@ Result<bool> PngRowWriter::write_rows(const ConstImageView& rows) {
   for (std::size_t y = 0; y < n; ++y) s.idat->add_row(rows.row(y));
   s.written += n;
   const std::vector<std::span<const std::uint8_t>> idat = s.idat->output();
-  if (s.idat->failed()) return Error{prefix(s.name) + "cannot compress the PNG (out of memory)"};
+  if (s.idat->failed())
+    return Error{prefix(s.name) + "cannot compress the PNG (out of memory)", ErrorKind::System};
   if (!write_chunks(s.writer.png(), idat, s.written == s.height))
-    return Error{prefix(s.name) + "cannot write the PNG (libpng: " + s.messages.error + ")"};
+    return Error{prefix(s.name) + "cannot write the PNG (libpng: " + s.messages.error + ")",
+                 ErrorKind::System};
   return true;
 }
 
@@ -497,7 +499,7 @@ Result<bool> PngRowWriter::finish() {
     return Error{prefix(s.name) + "the PNG ended after " + std::to_string(s.written) + " of " +
                  std::to_string(s.height) + " rows"};
   if (std::fclose(s.file.release()) != 0)
-    return Error{prefix(s.name) + "write error: " + system_error_text(errno)};
+    return system_error(prefix(s.name) + "write error", errno);
   return true;
 }
 
