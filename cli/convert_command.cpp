@@ -149,40 +149,67 @@ int run_convert(const ConvertOptions& o) {
   // Colours: from the arguments, channels() values each, or one a line from
   // standard input. Every colour is parsed before anything is printed.
   std::vector<std::vector<double>> inputs;
+  std::vector<std::string> labels;  // "colour 2", "<stdin>:5": for messages
   if (!o.values.empty()) {
     const std::size_t per = s.from.kind == SpaceKind::hex ? 1 : s.from.channels();
     if (o.values.size() % per != 0)
       throw InputError(fmt::format("{} values given; {} takes {} per colour", o.values.size(),
                                    s.from.name, per));
-    for (std::size_t i = 0; i < o.values.size(); i += per)
+    for (std::size_t i = 0; i < o.values.size(); i += per) {
+      labels.push_back(fmt::format("colour {}", i / per + 1));
       inputs.push_back(
           colour_values(s.from,
                         std::vector<std::string>(o.values.begin() + static_cast<long>(i),
                                                  o.values.begin() + static_cast<long>(i + per)),
-                        fmt::format("colour {}", i / per + 1)));
+                        labels.back()));
+    }
   } else {
     std::string line;
     for (std::size_t number = 1; std::getline(std::cin, line); ++number) {
       const std::vector<std::string> tokens = split_line(line);
       if (tokens.empty() || (tokens.front().rfind("#", 0) == 0 && s.from.kind != SpaceKind::hex))
         continue;  // blank lines and comments
-      inputs.push_back(colour_values(s.from, tokens, fmt::format("<stdin>:{}", number)));
+      labels.push_back(fmt::format("<stdin>:{}", number));
+      inputs.push_back(colour_values(s.from, tokens, labels.back()));
     }
   }
 
-  const std::string key = json_key(s.to);
-  for (const std::vector<double>& in : inputs) {
-    // With a mapping: the target's linear RGB, mapped, then encoded.
-    ConvertedColour c;
+  // Every colour converted before anything is printed: finite values whose
+  // result is not finite (1e308 in sRGB) are refused, not printed as inf or
+  // nan, nor clamped into a hex code.
+  struct Converted {
+    ConvertedColour colour;
     bool mapped = false;
+  };
+  std::vector<Converted> results;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const std::vector<double>& in = inputs[i];
+    // With a mapping: the target's linear RGB, mapped, then encoded.
+    Converted r;
     if (mapper) {
       const Vector3 linear = conversion.to_linear_RGB(in);
       const Vector3 m = (*mapper)(linear);
-      mapped = !(m == linear);
-      c = conversion.from_linear_RGB(m);
+      r.mapped = !(m == linear);
+      r.colour = conversion.from_linear_RGB(m);
     } else {
-      c = conversion.apply(in);
+      r.colour = conversion.apply(in);
     }
+    if (r.colour.undefined) {
+      std::string values;
+      for (double v : in) values += (values.empty() ? "" : " ") + fmt::format("{}", v);
+      throw InputError(fmt::format(
+          "{} ({}): its {} is not finite (a value overflows); expected values of a size the "
+          "conversion can carry",
+          labels[i], values, s.to.name));
+    }
+    results.push_back(r);
+  }
+
+  const std::string key = json_key(s.to);
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const std::vector<double>& in = inputs[i];
+    const ConvertedColour& c = results[i].colour;
+    const bool mapped = results[i].mapped;
     const std::size_t n = s.to.channels();
     if (o.output.json) {
       Report r;

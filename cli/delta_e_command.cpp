@@ -1,4 +1,7 @@
 // colourconv delta-e C1 C2: the colour difference of two colours.
+#include <cmath>
+#include <tuple>
+
 #include <fmt/format.h>
 
 #include "arguments.hpp"
@@ -37,6 +40,12 @@ int run(const Options& o) {
       take(Conversion::make(space, take(colour_space_by_name(ok ? "oklab" : "lab")), options));
   const ConvertedColour a = conversion.apply(colour(space, o.first, "C1"));
   const ConvertedColour b = conversion.apply(colour(space, o.second, "C2"));
+  for (const auto& [c, name, text] : {std::tuple{&a, "C1", &o.first}, {&b, "C2", &o.second}})
+    if (c->undefined)
+      throw InputError(
+          fmt::format("{} '{}': its {} is not finite (a value overflows); expected "
+                      "values of a size the conversion can carry",
+                      name, *text, ok ? "OKLab" : "CIELAB"));
   const Lab lab1{a.values[0], a.values[1], a.values[2]},
       lab2{b.values[0], b.values[1], b.values[2]};
   double d = 0;
@@ -55,6 +64,13 @@ int run(const Options& o) {
                      {b.values[0], b.values[1], b.values[2]});
       break;
   }
+  // Finite colours can still be too far apart for the formula's powers
+  // (CIEDE2000 raises chroma to the 7th): no difference rather than nan.
+  if (!std::isfinite(d))
+    throw InputError(
+        fmt::format("C1 '{}' and C2 '{}': their {} difference is not finite (a value "
+                    "overflows); expected colours of a size the formula can carry",
+                    o.first, o.second, name_of(method)));
   if (!o.output.json) {
     fmt::print("{}\n", format_number(d, o.output.precision));
     return 0;

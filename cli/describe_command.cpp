@@ -34,8 +34,10 @@ Described parse_colour(const std::string& text, const Observer& observer) {
   }();
   if (lower.rfind("xyz:", 0) == 0) {
     const std::vector<double> v = parse_numbers(std::string_view(text).substr(4), 3, "COLOUR xyz:");
-    if (!(v[0] >= 0 && v[1] >= 0 && v[2] >= 0) || v[0] + v[1] + v[2] <= 0)
-      throw InputError(fmt::format("COLOUR '{}': expected non-negative X,Y,Z, not all zero", text));
+    // The rule x,y input keeps (0 < y): for non-negative X, Y, Z it is Y > 0.
+    if (!(v[0] >= 0 && v[1] > 0 && v[2] >= 0))
+      throw InputError(fmt::format(
+          "COLOUR '{}': expected non-negative X,Y,Z with Y > 0 (a chromaticity has y > 0)", text));
     return {XYZ_to_xy({v[0], v[1], v[2]}, {}), v[1]};
   }
   if (text.find(',') != std::string::npos) return {parse_xy(text, "COLOUR"), std::nullopt};

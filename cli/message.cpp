@@ -1,30 +1,11 @@
 #include "message.hpp"
 
-#include <algorithm>
-
-#include <fmt/format.h>
+#include "colourconv/printable.hpp"
 
 namespace colourconv::cli {
 
 std::string printable(std::string_view message) {
-  std::string out;
-  out.reserve(std::min(message.size(), kMessageBytes) + 8);
-  for (const char c : message) {
-    if (out.size() >= kMessageBytes) {
-      // A multi-byte UTF-8 character at the end goes whole: it may be cut.
-      while (!out.empty() && (static_cast<unsigned char>(out.back()) & 0xC0) == 0x80)
-        out.pop_back();
-      if (!out.empty() && static_cast<unsigned char>(out.back()) >= 0xC0) out.pop_back();
-      out += "…";
-      return out;
-    }
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7F)
-      out += fmt::format("\\x{:02x}", u);
-    else
-      out += c;
-  }
-  return out;
+  return colourconv::printable(message, kMessageBytes);
 }
 
 }  // namespace colourconv::cli

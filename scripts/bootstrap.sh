@@ -12,20 +12,7 @@ packages=(g++ cmake make pkg-config googletest libgtest-dev libgmock-dev libbenc
           libopenimageio-dev libpng-dev zlib1g-dev libgif-dev libtbb-dev libhwy-dev
           imagemagick pngquant)  # the last two: the palette-quality comparison test
 
-install_missing() {
-  local missing=()
-  for p in "${packages[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
-  done
-  ((${#missing[@]} == 0)) && return 0
-  if [[ $(id -u) -ne 0 ]]; then
-    echo "bootstrap: missing Debian packages: ${missing[*]}; run as root or: apt-get install ${missing[*]}" >&2
-    exit 1
-  fi
-  echo "bootstrap: installing ${missing[*]}"
-  apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
-}
+source scripts/debian-packages.sh
 
 jobs=$(nproc 2>/dev/null || echo 2)
 build() {  # preset
@@ -35,7 +22,7 @@ build() {  # preset
 
 case "${1:-}" in
   run)
-    install_missing
+    install_missing bootstrap "${packages[@]}"
     build release
     exe=build/release/cli/colourconv
     echo "\$ colourconv spectrum examples/orange_reflectance.csv"
@@ -51,12 +38,12 @@ case "${1:-}" in
     "$exe" image examples/ocean.png build/release/ocean.gif --cycle 2:5:1 --frames 4 --describe
     ;;
   test)
-    install_missing
+    install_missing bootstrap "${packages[@]}"
     build release
     ctest --preset release
     ;;
   asan)
-    install_missing
+    install_missing bootstrap "${packages[@]}"
     build asan
     ctest --preset asan
     ;;

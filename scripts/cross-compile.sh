@@ -19,20 +19,8 @@ packages=(g++-$triplet cmake make pkg-config file libcli11-dev nlohmann-json3-de
           libfmt-dev:$arch libhwy-dev:$arch libtbb-dev:$arch libpng-dev:$arch zlib1g-dev:$arch
           liblcms2-dev:$arch libgif-dev:$arch)
 
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  if [[ $(id -u) -ne 0 ]]; then
-    echo "cross-compile: missing Debian packages: ${missing[*]}; run as root" >&2
-    exit 1
-  fi
-  echo "cross-compile: installing ${missing[*]}"
-  dpkg --add-architecture $arch
-  apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+source scripts/debian-packages.sh
+install_missing cross-compile --arch $arch "${packages[@]}"
 
 cmake -S . -B build/aarch64 -DCMAKE_TOOLCHAIN_FILE=cmake/aarch64-linux-gnu.cmake \
   -DCMAKE_BUILD_TYPE=Release -DCOLOURCONV_BUILD_TESTS=OFF -DCOLOURCONV_BUILD_BENCHMARKS=OFF \

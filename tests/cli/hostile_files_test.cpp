@@ -135,7 +135,9 @@ TEST_F(HostileFiles, ADamagedProfileInATiffOrJpegIsNotACrash) {
       const fs::path in = write("bad." + ext, bad);
       const Outcome r = run({"image", in.string(), (dir_ / "out.png").string(), "--json"});
       EXPECT_EQ(r.status, 0) << ext << ", " << d.what << ": " << r.err;
-      if (r.status == 0) EXPECT_EQ(json(r)["in_space"], "display-p3") << ext << ", " << d.what;
+      if (r.status == 0) {
+        EXPECT_EQ(json(r)["in_space"], "display-p3") << ext << ", " << d.what;
+      }
     }
   }
 }

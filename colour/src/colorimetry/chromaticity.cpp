@@ -1,10 +1,19 @@
 #include "colourconv/colorimetry/chromaticity.hpp"
 
+#include <cmath>
+
 namespace colourconv {
 
 xyY XYZ_to_xyY(const XYZ& c, const xy& if_black) noexcept {
   const double sum = c.X + c.Y + c.Z;
   if (sum == 0) return {if_black.x, if_black.y, 0};
+  if (std::isinf(sum) && std::isfinite(c.X) && std::isfinite(c.Y) && std::isfinite(c.Z)) {
+    // Finite components whose sum overflows (each near 1e308): the same
+    // ratios from the components scaled down by a power of two, exactly.
+    const double s = 0x1p-4;
+    const double X = c.X * s, Y = c.Y * s, Z = c.Z * s, scaled = X + Y + Z;
+    return {X / scaled, Y / scaled, c.Y};
+  }
   return {c.X / sum, c.Y / sum, c.Y};
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string_view>
 
@@ -135,8 +136,14 @@ std::vector<std::string> colour_space_names() {
 
 Result<Conversion> Conversion::make(const ColourSpace& from, const ColourSpace& to,
                                     const ConversionOptions& options) {
-  if (!std::isfinite(options.white.x) || !std::isfinite(options.white.y) || !(options.white.y > 0))
-    return Error{"conversion white must be a finite chromaticity with y > 0"};
+  // CIELAB and CIELUV divide by the white's X, Y and Z: all three positive.
+  const xy& w = options.white;
+  if (!std::isfinite(w.x) || !std::isfinite(w.y) || !(w.x > 0) || !(w.y > 0) ||
+      !(1 - w.x - w.y > 0))
+    return Error{
+        fmt::format("the white ({}, {}) has no positive X, Y and Z; expected x > 0, "
+                    "y > 0 and x + y < 1",
+                    w.x, w.y)};
   if (to.kind == SpaceKind::CMYK) {
     Result<CMYKOptions> checked = check_CMYK_options(options.cmyk);
     if (!checked) return checked.error();
@@ -216,49 +223,72 @@ XYZ Conversion::to_hub(std::span<const double> v) const noexcept {
   return to_XYZ(from_rgb_to_hub_ * linear);
 }
 
+namespace {
+
+bool all_finite(std::span<const double> v) noexcept {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+// ConvertedColour's rule: no colour rather than part of one.
+ConvertedColour checked(ConvertedColour out, std::size_t channels, bool finite) noexcept {
+  for (std::size_t i = 0; i < channels; ++i) finite = finite && std::isfinite(out.values[i]);
+  if (finite) return out;
+  ConvertedColour none;
+  none.values.fill(std::numeric_limits<double>::quiet_NaN());
+  none.undefined = true;
+  return none;
+}
+
+}  // namespace
+
 ConvertedColour Conversion::apply(std::span<const double> in) const noexcept {
+  const bool finite = all_finite(in.first(std::min(in.size(), from_.channels())));
+  if (!finite) return checked({}, to_.channels(), false);
   const XYZ c = to_hub(in);
   const XYZ& W = white_;
   ConvertedColour out;
   auto set = [&](double a, double b, double d) { out.values = {a, b, d, 0}; };
+  const auto done = [&] {
+    return checked(out, 3, std::isfinite(c.X) && std::isfinite(c.Y) && std::isfinite(c.Z));
+  };
   switch (to_.kind) {
     case SpaceKind::XYZ:
       set(c.X, c.Y, c.Z);
-      return out;
+      return done();
     case SpaceKind::xyY: {
       const xyY v = XYZ_to_xyY(c, options_.white);
       set(v.x, v.y, v.Y);
-      return out;
+      return done();
     }
     case SpaceKind::Lab: {
       const Lab v = XYZ_to_Lab(c, W);
       set(v.L, v.a, v.b);
-      return out;
+      return done();
     }
     case SpaceKind::Luv: {
       const Luv v = XYZ_to_Luv(c, W);
       set(v.L, v.u, v.v);
-      return out;
+      return done();
     }
     case SpaceKind::LCh_ab: {
       const LCh v = Lab_to_LCh(XYZ_to_Lab(c, W));
       set(v.L, v.C, v.h);
-      return out;
+      return done();
     }
     case SpaceKind::LCh_uv: {
       const LCh v = Luv_to_LCh_uv(XYZ_to_Luv(c, W));
       set(v.L, v.C, v.h);
-      return out;
+      return done();
     }
     case SpaceKind::OKLab: {
       const OKLab v = to_OKLab(c);
       set(v.L, v.a, v.b);
-      return out;
+      return done();
     }
     case SpaceKind::OKLCh: {
       const LCh v = OKLab_to_OKLCh(to_OKLab(c));
       set(v.L, v.C, v.h);
-      return out;
+      return done();
     }
     default:
       break;
@@ -271,6 +301,7 @@ Vector3 Conversion::to_linear_RGB(std::span<const double> in) const noexcept {
 }
 
 ConvertedColour Conversion::from_linear_RGB(const Vector3& linear) const noexcept {
+  if (!all_finite(linear.v)) return checked({}, to_.channels(), false);
   ConvertedColour out;
   auto set = [&](double a, double b, double d) { out.values = {a, b, d, 0}; };
   out.out_of_gamut = out_of_gamut(linear);
@@ -318,7 +349,9 @@ ConvertedColour Conversion::from_linear_RGB(const Vector3& linear) const noexcep
       set(encoded.R, encoded.G, encoded.B);
       break;
   }
-  return out;
+  // hex rounds (and clamps) the encoded values: they are the ones to check.
+  return checked(out, to_.channels(),
+                 std::isfinite(encoded.R) && std::isfinite(encoded.G) && std::isfinite(encoded.B));
 }
 
 Result<RGB> parse_hex(std::string_view text) {

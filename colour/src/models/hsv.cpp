@@ -40,6 +40,8 @@ HSV RGB_to_HSV(const RGB& c) noexcept {
 RGB HSV_to_RGB(const HSV& c) noexcept {
   if (c.S == 0) return {c.V, c.V, c.V};
   const double h = wrapped(c.H) / 60;
+  // A hue that is NaN or ±Inf names no sextant: no colour.
+  if (!std::isfinite(h)) return {h, h, h};
   const double sextant = std::floor(h);
   const double f = h - sextant;
   const double p = c.V * (1 - c.S);

@@ -7,6 +7,7 @@
 
 #include "colourconv/adaptation/chromatic_adaptation.hpp"
 #include "colourconv/algebra/matrix3.hpp"
+#include "colourconv/printable.hpp"
 #include "io/space_match.hpp"
 
 namespace colourconv::fb {
@@ -64,7 +65,9 @@ bool near(const XYZ& a, const XYZ& b, double tolerance) {
          std::abs(a.Z - b.Z) <= tolerance;
 }
 
-std::string signature_name(cmsColorSpaceSignature s) {
+// The header's colour-space field as a plain number: a profile may hold
+// any four bytes there, which are no value of lcms2's enum.
+std::string signature_name(std::uint32_t s) {
   switch (s) {
     case cmsSigCmykData:
       return "CMYK";
@@ -84,7 +87,7 @@ std::string signature_name(cmsColorSpaceSignature s) {
       break;
   }
   char text[5];
-  const auto v = static_cast<std::uint32_t>(s);
+  const std::uint32_t v = s;
   for (int i = 0; i < 4; ++i) {
     const char c = static_cast<char>((v >> (24 - 8 * i)) & 0xFF);
     text[i] = (c >= 32 && c < 127) ? c : '?';
@@ -297,8 +300,8 @@ Result<IccReading> space_from_icc(std::span<const std::byte> bytes) {
   reading.description = description;
   const std::string what = reading.description.empty()
                                ? std::string("the ICC profile (no description)")
-                               : "the ICC profile '" + reading.description + "'";
-  const cmsColorSpaceSignature data = cmsGetColorSpace(h);
+                               : "the ICC profile '" + printable(reading.description, 80) + "'";
+  const std::uint32_t data = cmsGetColorSpace(h);
   if (data == cmsSigRgbData) return read_rgb(h, context.get(), std::move(reading), what);
   if (data == cmsSigGrayData) return read_grey(h, std::move(reading), what);
   return Error{what + " is for " + signature_name(data) + " data; expected an RGB or grey profile"};

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "colourconv/fb/io/icc_profile.hpp"
+#include "colourconv/printable.hpp"
 #include "detail/format_table.hpp"
 #include "detail/pixel_codec.hpp"
 #include "io/atomic_file.hpp"
@@ -59,8 +60,9 @@ std::optional<SpaceFound> space_from_profile(const std::vector<std::byte>& icc,
   if (reading->grey && !pixels.is_grey())
     notes.push_back(prefix(path) + "a grey ICC profile on colour pixels; sRGB primaries assumed");
   return SpaceFound{reading->space, SpaceSource::IccProfile,
-                    reading->description.empty() ? std::string("ICC profile (no description)")
-                                                 : "ICC profile '" + reading->description + "'"};
+                    reading->description.empty()
+                        ? std::string("ICC profile (no description)")
+                        : "ICC profile '" + printable(reading->description, 80) + "'"};
 }
 
 std::optional<SpaceFound> space_from_png_chunks(const io_detail::PngColourChunks& c,

@@ -1,7 +1,10 @@
 #include "io/read_limits.hpp"
 
+#include <algorithm>
+#include <fstream>
 #include <string>
 
+#include "colourconv/printable.hpp"
 #include "io/atomic_file.hpp"
 
 namespace colourconv::fb::io_detail {
@@ -29,6 +32,67 @@ Result<bool> check_rows_present(const std::filesystem::path& path, const char* t
     return Error{prefix(path) + "ends early: " + std::to_string(file_bytes) + " bytes, " +
                  std::to_string(needed) + " expected for an uncompressed " + type + " of " +
                  size_text(width, height) + " pixels of " + std::to_string(bits) + " bits"};
+  return true;
+}
+
+// OpenEXR ("OpenEXR File Layout", openexr.com): the magic number 20000630
+// and a version field, then each part's header — attributes of a name, a
+// type name (each null-terminated), a 32-bit size and that many bytes — ended
+// by an empty name; a multi-part file adds headers until an empty one. The
+// OpenEXR library allocates each attribute's value by its size, and the
+// line offset table by the data window, before OpenImageIO hands the image
+// on: an attribute claiming more bytes than the file has left, or a data
+// window over the limit, is refused here first.
+Result<bool> check_exr_header(const std::filesystem::path& path, bool multipart,
+                              std::uint64_t file_bytes, const ReadLimits& limits) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return true;  // the reader says why
+  in.seekg(8);
+  std::uint64_t at = 8;
+  const auto text = [&](std::string& out) {
+    out.clear();
+    for (char c; in.get(c);) {
+      ++at;
+      if (c == '\0') return true;
+      if (out.size() == 255) return false;
+      out += c;
+    }
+    return false;
+  };
+  std::string name, type;
+  for (int part = 0; part < 1024; ++part) {
+    bool attributes = false;  // in this header
+    while (text(name) && !name.empty()) {
+      attributes = true;
+      unsigned char size_bytes[4];
+      if (!text(type) || !in.read(reinterpret_cast<char*>(size_bytes), 4)) return true;
+      at += 4;
+      const auto size = static_cast<std::int32_t>(le32(size_bytes));
+      const std::uint64_t left = file_bytes - std::min(at, file_bytes);
+      if (size < 0 || static_cast<std::uint64_t>(size) > left)
+        return Error{prefix(path) + "its OpenEXR attribute '" + printable(name, 64) + "' claims " +
+                     std::to_string(size) + " bytes, more than the " + std::to_string(left) +
+                     " left in the file; the file is damaged or ends early"};
+      if (name == "dataWindow" && type == "box2i" && size == 16) {
+        unsigned char box[16];
+        if (!in.read(reinterpret_cast<char*>(box), 16)) return true;
+        const std::int64_t x0 = static_cast<std::int32_t>(le32(box)),
+                           y0 = static_cast<std::int32_t>(le32(box + 4)),
+                           x1 = static_cast<std::int32_t>(le32(box + 8)),
+                           y1 = static_cast<std::int32_t>(le32(box + 12));
+        if (x1 >= x0 && y1 >= y0)
+          if (Result<bool> ok = check_pixel_limit(path, static_cast<std::uint64_t>(x1 - x0 + 1),
+                                                  static_cast<std::uint64_t>(y1 - y0 + 1), limits);
+              !ok)
+            return ok;
+      } else {
+        in.seekg(size, std::ios::cur);
+      }
+      at += static_cast<std::uint64_t>(size);
+      if (!in) return true;  // ends early: the reader says so
+    }
+    if (!multipart || !attributes) return true;
+  }
   return true;
 }
 
@@ -72,6 +136,11 @@ Result<bool> check_header_claims(const std::filesystem::path& path, const unsign
   // bits each, after the 6-byte signature.
   if (size >= 10 && b[0] == 'G' && b[1] == 'I' && b[2] == 'F' && b[3] == '8')
     return check_pixel_limit(path, le16(b + 6), le16(b + 8), limits);
+
+  // OpenEXR: the magic number 20000630, little-endian; bit 12 of the
+  // version field marks a multi-part file.
+  if (size >= 8 && le32(b) == 20000630)
+    return check_exr_header(path, (le32(b + 4) & 0x1000) != 0, file_bytes, limits);
 
   // BMP: BITMAPFILEHEADER (14 bytes: the pixels' offset at 10) and a
   // BITMAPINFOHEADER or later (width at 18, height at 22, signed: negative

@@ -31,7 +31,9 @@ Result<bool> check_deflate_bound(const std::filesystem::path& path, std::uint64_
 // them) and the file's size: a GIF's logical screen, which OpenImageIO
 // allocates whole (4 bytes a pixel) when it opens the file, against the
 // pixel limit; an uncompressed BMP or Targa (.tga) against the bytes its
-// rows need. Formats it does not recognise pass.
+// rows need; an OpenEXR header's attributes against the bytes left in the
+// file and its data window against the limit (the OpenEXR library allocates
+// by both when the file is opened). Formats it does not recognise pass.
 Result<bool> check_header_claims(const std::filesystem::path& path, const unsigned char* head,
                                  std::size_t size, std::uint64_t file_bytes,
                                  const ReadLimits& limits);

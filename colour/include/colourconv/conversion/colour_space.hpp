@@ -95,8 +95,14 @@ struct ConversionOptions {
   CMYKOptions cmyk;
 };
 
+// NaN, ±Inf and overflow: a value that is not finite, or a result that is
+// not (1e308 in sRGB decodes past the largest double), gives no colour
+// rather than part of one — every value NaN and `undefined` set, the other
+// flags false. Finite values that give a finite result are converted
+// however far outside their space's range they are.
 struct ConvertedColour {
   std::array<double, 4> values{};  // channels() of them
+  bool undefined = false;          // the input or the result was not finite: values are NaN
   bool out_of_gamut = false;       // an RGB-based result outside 0–1
   bool ink_limited = false;        // cmyk: the ink limit moved the separation
   bool colour_changed = false;     // cmyk: the separation prints another colour

@@ -46,6 +46,10 @@
 
 namespace colourconv {
 
+// Each is its formula as published, in double, with no clamping: a NaN or
+// ±Inf input gives NaN or Inf, and so do finite colours large enough for a
+// power to overflow (CIEDE2000 raises chroma to the 7th power: past about
+// 1e44). Callers that need a number check std::isfinite.
 double delta_E_1976(const Lab& a, const Lab& b) noexcept;
 
 enum class DeltaE94Application { graphic_arts, textiles };
