@@ -4,6 +4,7 @@
 #   scripts/bootstrap.sh run    install what is missing, build Release, run an example
 #   scripts/bootstrap.sh test   install what is missing, build Release, run every test
 #   scripts/bootstrap.sh asan   the same tests under AddressSanitizer + UBSan
+#   scripts/bootstrap.sh tsan   the concurrency tests under ThreadSanitizer
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -47,8 +48,13 @@ case "${1:-}" in
     build asan
     ctest --preset asan
     ;;
+  tsan)
+    install_missing bootstrap "${packages[@]}"
+    build tsan
+    ctest --preset tsan
+    ;;
   *)
-    echo "usage: scripts/bootstrap.sh run|test|asan" >&2
+    echo "usage: scripts/bootstrap.sh run|test|asan|tsan" >&2
     exit 2
     ;;
 esac
