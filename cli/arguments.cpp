@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -113,6 +114,19 @@ CLI::Validator whole_number_at_least(unsigned long long minimum) {
         return fmt::format("expected a whole number of at least {}, not '{}'", minimum, text);
       },
       fmt::format("N ≥ {}", minimum));
+}
+
+void refuse_overwriting_an_input(const std::vector<std::string>& inputs, const std::string& out,
+                                 bool in_place) {
+  if (in_place) return;
+  for (const std::string& in : inputs) {
+    std::error_code ec;
+    if (std::filesystem::equivalent(in, out, ec) && !ec)
+      throw InputError(
+          fmt::format("{} is the input {}: writing it would replace the input; give "
+                      "another name, or --in-place to replace it",
+                      out, in));
+  }
 }
 
 void add_max_pixels_option(CLI::App& app, std::uint64_t& max_pixels) {

@@ -37,6 +37,13 @@ Illuminant parse_illuminant(std::string_view name);
 // have no 0: "expected a whole number of at least 1, not '-5'".
 CLI::Validator whole_number_at_least(unsigned long long minimum);
 
+// OUT naming one of the inputs (the same file, by any name or hard link):
+// refused unless `in_place` (--in-place), so that a slip of the keyboard
+// does not replace an original. With --in-place it is safe: the output is
+// written beside and renamed over the input only once it is complete.
+void refuse_overwriting_an_input(const std::vector<std::string>& inputs, const std::string& out,
+                                 bool in_place);
+
 // --max-pixels N for a command that reads image files: a file whose header
 // claims more pixels is refused before anything is allocated for it.
 void add_max_pixels_option(CLI::App& app, std::uint64_t& max_pixels);

@@ -32,7 +32,8 @@ struct Options {
   bool linear = false, encoded = false;
   std::string colour;
   bool describe = false;
-  unsigned threads = 0;  // 0: every core
+  bool in_place = false;  // OUT may be FG or BG
+  unsigned threads = 0;   // 0: every core
   std::uint64_t max_pixels = ReadLimits::kDefaultMaxPixels;
   OutputOptions output;
 };
@@ -126,6 +127,8 @@ int run(const Options& o) {
   const std::string& bg_name = o.files[with_colour ? 0 : 1];
   const std::string& out_name = o.files.back();
   take(file_type_by_extension(out_name), out_name);
+  refuse_overwriting_an_input(std::vector<std::string>(o.files.begin(), o.files.end() - 1),
+                              out_name, o.in_place);
 
   // FG is decoded on a thread of its own (decoding is serial within a file),
   // strip by strip, while BG streams through below: a strip of BG waits only
@@ -340,6 +343,9 @@ Command composite_command() {
                        "the output is the same for every count")
             ->option_text("N");
         add_max_pixels_option(app, o->max_pixels);
+        app.add_flag("--in-place", o->in_place,
+                     "Let OUT be FG or BG: it is replaced once the output is complete (without "
+                     "it, OUT naming an input is refused)");
         app.add_flag("--describe", o->describe,
                      "Print the inputs, the operator, the overlap and the output");
         add_output_options(app, o->output);

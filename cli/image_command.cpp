@@ -58,6 +58,7 @@ struct Options {
   std::int64_t frames = 0;
   int delay = 10;
   bool describe = false;
+  bool in_place = false;  // OUT may be IN
   bool keep_emissive = false;
   std::string luma = "space";
   bool luma_encoded = false;
@@ -81,7 +82,8 @@ struct Options {
   // Options whose defaults are also values, to tell whether they were given.
   const CLI::Option *amount_option = nullptr, *dpi_option = nullptr,
                     *blue_noise_size_option = nullptr, *seed_option = nullptr,
-                    *quality_sigma_option = nullptr;
+                    *quality_sigma_option = nullptr, *stride_option = nullptr,
+                    *scan_option = nullptr;
 };
 
 bool given(const CLI::Option* option) {
@@ -335,12 +337,15 @@ int write_separations(const Options& o, ConstImageView image, const DitherOption
 
 // The output's pixel format: --format (which names the raw input's format
 // when --in-format does not), INDEXED8 for a palette, else the pixels' own.
+// A palette's colours go into a --format without one as they are (a
+// posterised RGB888, or GREY1's two levels of them), not into INDEXED8
+// in its place.
 PixelFormat output_format(const Options& o, const PixelFormat& pixels, bool palette,
                           bool format_is_input) {
   PixelFormat format = pixels;
-  if (!o.format.empty() && !format_is_input)
-    format = take(pixel_format_by_name(o.format), "--format");
-  if (palette && !format.is_indexed()) format = formats::INDEXED8;
+  const bool format_given = !o.format.empty() && !format_is_input;
+  if (format_given) format = take(pixel_format_by_name(o.format), "--format");
+  if (palette && !format.is_indexed() && !format_given) format = formats::INDEXED8;
   // A packed frame-buffer format read raw goes into a file as the nearest
   // format files hold, unless --format asked for it.
   if (!is_raw_name(o.out) && (o.format.empty() || format_is_input))
@@ -366,7 +371,23 @@ void refuse_dither_options(const Options& o) {
     if (set) throw InputError(std::string(name) + " needs --dither METHOD");
 }
 
+// --stride and --scan lay out a raw output; --stride is also a raw input's
+// stride when the output is a file and --in-stride is not given. Given for
+// nothing they would do, they are refused rather than ignored.
+void refuse_layout_options(const Options& o) {
+  if (o.out.empty() || is_raw_name(o.out)) return;
+  const bool raw_in = o.raw || is_raw_name(o.in);
+  if (given(o.scan_option))
+    throw InputError("--scan " + o.scan + ": only a raw output (.raw) has a row order; " + o.out +
+                     " is an image file (--in-scan orders a raw input)");
+  if (given(o.stride_option) && (!raw_in || o.in_stride != 0))
+    throw InputError("--stride " + std::to_string(o.stride) + ": only a raw dump has a stride; " +
+                     o.out + " is an image file" + (raw_in ? " (--in-stride is the input's)" : ""));
+}
+
 int run(const Options& o) {
+  refuse_layout_options(o);
+  if (!o.out.empty()) refuse_overwriting_an_input({o.in}, o.out, o.in_place);
   const ConvertOptions convert_options = [&] {
     ConvertOptions c;
     c.luma = luma_by_name(o.luma);
@@ -652,7 +673,11 @@ int run(const Options& o) {
 
   // Write: cycling frames, a raw dump, or a file.
   if (cycling) {
-    if (!out.palette()) throw InputError("--cycle needs an indexed output (give --palette)");
+    if (!out.palette())
+      throw InputError(!format.is_indexed() && palette
+                           ? "--cycle needs an indexed output; --format " + o.format +
+                                 " holds no palette (leave --format out, or name an indexed one)"
+                           : std::string("--cycle needs an indexed output (give --palette)"));
     if (o.cycles.empty()) throw InputError("--frames needs --cycle START:END:STEPS");
     std::vector<CycleSpec> specs;
     for (const std::string& c : o.cycles) specs.push_back(take(cycle_spec_by_name(c), "--cycle"));
@@ -713,13 +738,14 @@ Command image_command() {
                        "Pixel format of the output (colourconv list: pixel_formats); for a raw "
                        "input without --in-format, the input's")
             ->option_text("FORMAT");
-        app.add_option("--stride", o->stride,
-                       "Row stride in bytes of a raw output (default: tight)")
-            ->check(whole_number_at_least(0))
-            ->option_text("BYTES");
-        app.add_option("--scan", o->scan,
-                       "Row order of a raw output: linear, interleave:N, zx-spectrum")
-            ->option_text("ORDER");
+        o->stride_option = app.add_option("--stride", o->stride,
+                                          "Row stride in bytes of a raw output (default: tight)")
+                               ->check(whole_number_at_least(0))
+                               ->option_text("BYTES");
+        o->scan_option =
+            app.add_option("--scan", o->scan,
+                           "Row order of a raw output: linear, interleave:N, zx-spectrum")
+                ->option_text("ORDER");
         app.add_flag("--raw", o->raw,
                      "IN is a raw dump, described by --width --height --in-format");
         app.add_option("--width", o->width, "Width of a raw input")
@@ -823,6 +849,9 @@ Command image_command() {
             ->check(whole_number_at_least(0))
             ->option_text("N");
         add_max_pixels_option(app, o->max_pixels);
+        app.add_flag("--in-place", o->in_place,
+                     "Let OUT be IN: the input is replaced once the output is complete (without "
+                     "it, OUT naming IN is refused)");
         app.add_flag("--describe", o->describe,
                      "Print format, size, stride, bytes, palette size and space (of IN alone "
                      "when OUT is not given)");

@@ -20,6 +20,40 @@ nlohmann::ordered_json json_number(double v, int precision) {
   return rounded(v, precision);
 }
 
+// JSON strings are UTF-8, and file names need not be: each byte that is not
+// part of a well-formed UTF-8 sequence (RFC 3629: no overlong forms, no
+// surrogates, nothing past U+10FFFF) is written as the four characters
+// \xNN, so that a report never fails after the work it reports is done.
+std::string as_utf8(const std::string& s) {
+  std::string out;
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(s[i]); };
+  for (std::size_t i = 0; i < s.size();) {
+    const unsigned char b = byte(i);
+    std::size_t n = b < 0x80                 ? 1
+                    : b >= 0xC2 && b <= 0xDF ? 2
+                    : b >= 0xE0 && b <= 0xEF ? 3
+                    : b >= 0xF0 && b <= 0xF4 ? 4
+                                             : 0;
+    if (n > 1) {
+      // The second byte's range excludes overlong forms, surrogates and
+      // code points past U+10FFFF (RFC 3629, section 4).
+      const unsigned char lo = b == 0xE0 ? 0xA0 : b == 0xF0 ? 0x90 : 0x80;
+      const unsigned char hi = b == 0xED ? 0x9F : b == 0xF4 ? 0x8F : 0xBF;
+      bool ok = i + n <= s.size() && byte(i + 1) >= lo && byte(i + 1) <= hi;
+      for (std::size_t k = 2; ok && k < n; ++k) ok = (byte(i + k) & 0xC0) == 0x80;
+      if (!ok) n = 0;
+    }
+    if (n == 0) {
+      out += fmt::format("\\x{:02x}", b);
+      ++i;
+    } else {
+      out.append(s, i, n);
+      i += n;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string format_number(double value, int precision) {
@@ -89,7 +123,7 @@ void Report::write(std::FILE* out, const OutputOptions& options) const {
           for (double v : n->values) slot.push_back(one(v));
         }
       } else if (const auto* s = std::get_if<std::string>(&value)) {
-        slot = *s;
+        slot = as_utf8(*s);
       } else if (const auto* b = std::get_if<bool>(&value)) {
         slot = *b;
       } else if (const auto* pr = std::get_if<Pairs>(&value)) {

@@ -40,19 +40,23 @@ struct Line {
   std::string_view text;
 };
 
+// Lines end at LF, CRLF or a lone CR (the classic Mac OS ending, which some
+// instruments still write); a UTF-8 byte-order mark before the first line is
+// not part of it.
 std::vector<Line> content_lines(std::string_view text) {
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
   std::vector<Line> lines;
   size_t number = 0;
   size_t begin = 0;
   while (begin <= text.size()) {
-    const size_t end = text.find('\n', begin);
+    const size_t end = text.find_first_of("\r\n", begin);
     const std::string_view raw =
         text.substr(begin, end == std::string_view::npos ? text.npos : end - begin);
     ++number;
     const std::string_view t = trim(raw);
     if (!t.empty() && t.front() != '#') lines.push_back({number, t});
     if (end == std::string_view::npos) break;
-    begin = end + 1;
+    begin = end + (text.compare(end, 2, "\r\n") == 0 ? 2 : 1);
   }
   return lines;
 }

@@ -65,6 +65,24 @@ TEST(SpectralCsv, AcceptsCrlfCommentsBlankLinesAndSpaces) {
   EXPECT_EQ(t->columns[0], (std::vector<double>{0.5, 0.625}));
 }
 
+// Line ends of every kind, and the byte-order mark some Windows editors put
+// first (before, the BOM made the header's first cell "\xEF\xBB\xBFwavelength_nm"
+// and a comment after it a data row; lone CRs made the text one line).
+TEST(SpectralCsv, AcceptsLoneCrLineEndsAndAByteOrderMark) {
+  for (const std::string& text :
+       {std::string("wavelength_nm,R\r400,0.5\r410,0.625\r"),
+        std::string("\xEF\xBB\xBF# made on Windows\nwavelength_nm,R\n400,0.5\n410,0.625\n"),
+        std::string("\xEF\xBB\xBFwavelength_nm,R\r\n400,0.5\r410,0.625")}) {
+    const Result<SpectralTable> t = parse_spectral_csv(text, "mac.csv");
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    EXPECT_EQ(t->names, (std::vector<std::string>{"R"}));
+    EXPECT_EQ(t->wavelengths_nm, (std::vector<double>{400, 410}));
+    EXPECT_EQ(t->columns[0], (std::vector<double>{0.5, 0.625}));
+  }
+  // Lines are counted at each CR.
+  expect_located(parse_error("wavelength_nm,R\r400,0.5\r410,x\r"), 3, 2);
+}
+
 TEST(SpectralCsv, AcceptsUnevenlySpacedWavelengths) {
   const Result<SpectralTable> t = parse_spectral_csv("nm,S\n400,1\n401.5,2\n410,3\n", "src");
   ASSERT_TRUE(t.ok()) << t.error().message;

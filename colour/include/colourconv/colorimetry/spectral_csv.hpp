@@ -4,7 +4,9 @@
 // (the first column may have any name), then one row per wavelength with a
 // value for every column. Wavelengths are in nm and strictly increasing; they
 // need not be evenly spaced. Blank lines and lines starting with '#' are
-// skipped; CRLF line endings and spaces around cells are accepted.
+// skipped; LF, CRLF and lone CR line endings, a UTF-8 byte-order mark and
+// spaces around cells are accepted. A first line of numbers is refused as a
+// missing header, not taken for one.
 #pragma once
 
 #include <string>
