@@ -86,6 +86,11 @@ struct Options {
                     *scan_option = nullptr;
 };
 
+// More frames than any colour-cycling animation needs (a cycle of N
+// entries repeats after N frames; several repeat after the least common
+// multiple of theirs), and few enough to hold their palettes.
+constexpr std::int64_t kMaxFrames = 100000;
+
 bool given(const CLI::Option* option) {
   return option != nullptr && option->count() > 0;
 }
@@ -779,8 +784,18 @@ Command image_command() {
         app.add_option("--cycle", o->cycles,
                        "Rotate CLUT entries START..END by STEPS a frame (repeatable)")
             ->option_text("START:END:STEPS");
-        app.add_option("--frames", o->frames, "Frames of colour cycling to render")
+        app.add_option("--frames", o->frames,
+                       fmt::format("Frames of colour cycling to render, 1 to {}", kMaxFrames))
             ->check(whole_number_at_least(1))  // 0 or −5 is no count, not "not given"
+            ->check(CLI::Validator(
+                [](std::string& text) -> std::string {
+                  // Each frame is a palette held and a file or GIF frame
+                  // written: 10¹² of them was accepted and taken in memory.
+                  return std::stoull(text) > static_cast<unsigned long long>(kMaxFrames)
+                             ? fmt::format("expected at most {} frames, not {}", kMaxFrames, text)
+                             : std::string();
+                },
+                ""))
             ->option_text("N");
         app.add_option("--delay", o->delay, "GIF frame delay in centiseconds (default 10)")
             ->option_text("CS")

@@ -295,6 +295,9 @@ TEST_F(Image, BadInputIsOneLineAndLeavesNothing) {
        "--frames", "0"},
       {"image", in.string(), (dir_ / "x.gif").string(), "--palette", "vga16", "--cycle", "2:5:1",
        "--frames", "-5"},
+      // 10¹² frames were accepted, and their palettes built up front.
+      {"image", in.string(), (dir_ / "x.gif").string(), "--palette", "vga16", "--cycle", "2:5:1",
+       "--frames", "1000000000000"},
       {"image", in.string(), (dir_ / "x.png").string(), "--dither", "bayer8", "--levels", "0"},
       {"image", in.string(), (dir_ / "x.png").string(), "--dither", "halftone", "--halftone", "0"},
   };

@@ -338,6 +338,39 @@ Result<PixelFormat> file_pixel_format(FileType type, const PixelFormat& f, const
   return Error{"unknown file type"};
 }
 
+// Float and half samples that are NaN or ±Inf, counted as rows are read:
+// conversions do not refuse them (integer formats take NaN as 0 and ±Inf as
+// the ends of their range; a float output keeps NaN, and a change of space
+// spreads it to the pixel's other channels), so the reader says they are
+// there rather than letting them pass unseen.
+struct NonFiniteSamples {
+  std::uint64_t count = 0;
+  std::size_t x = 0, y = 0;  // the first
+
+  void add(const ConstImageView& rows, std::size_t first_row) {
+    const PixelFormat& f = rows.format();
+    if (f.sample == SampleType::Unsigned) return;
+    const bool half = f.sample == SampleType::Half;
+    const std::size_t bytes = half ? 2 : 4, per_pixel = f.bits_per_pixel / 8;
+    for (std::size_t y = 0; y < rows.height(); ++y) {
+      const std::byte* row = rows.row(y);
+      for (std::size_t i = 0; i + bytes <= rows.layout().row_bytes(); i += bytes) {
+        std::uint32_t v = 0;  // the samples are little-endian in memory
+        for (std::size_t k = 0; k < bytes; ++k)
+          v |= static_cast<std::uint32_t>(row[i + k]) << (8 * k);
+        const bool non_finite = half ? (v & 0x7C00) == 0x7C00 : (v & 0x7F800000) == 0x7F800000;
+        if (non_finite && count++ == 0) this->x = i / per_pixel, this->y = first_row + y;
+      }
+    }
+  }
+  std::string note() const {
+    return std::to_string(count) + (count == 1 ? " sample is" : " samples are") +
+           " NaN or ±Inf (the first in pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+           ")): integer formats take NaN as 0 and ±Inf as the ends of their range, float ones "
+           "keep NaN";
+  }
+};
+
 struct ImageReader::State {
   std::filesystem::path path;
   ImageDescription description;
@@ -349,6 +382,15 @@ struct ImageReader::State {
   std::unique_ptr<io_detail::PngRowReader> png;  // PNG, row by row
   std::optional<Image> whole;                    // other files, decoded whole
   io_detail::RawRows raw;                        // raw dumps in linear order
+  NonFiniteSamples non_finite;
+
+  // After `rows` (from row `first`) are read: the count, and its note once
+  // the last row is in.
+  void read(const ConstImageView& rows, std::size_t first) {
+    non_finite.add(rows, first);
+    if (first + rows.height() == height && non_finite.count != 0)
+      notes.push_back(prefix(path) + non_finite.note());
+  }
 };
 
 ImageReader::ImageReader(std::unique_ptr<State> state) : state_(std::move(state)) {}
@@ -506,6 +548,7 @@ Result<bool> ImageReader::read_rows(const ImageView& rows) {
     for (std::size_t y = 0; y < n; ++y)
       if (Result<bool> ok = s.raw.read_row(rows.row(y)); !ok) return ok.error();
   }
+  s.read(rows, s.next);
   s.next += n;
   return true;
 }
@@ -516,6 +559,7 @@ Result<Image> ImageReader::read_rest() {
     s.next = s.height;
     Image image = std::move(*s.whole);
     s.whole.reset();
+    s.read(std::as_const(image).view(), 0);
     return image;
   }
   Result<Image> image = Image::make_for_overwrite(
