@@ -21,13 +21,14 @@ target_compile_definitions(colourconv_framebuffer PRIVATE HWY_COMPILE_ALL_ATTAIN
 set_target_properties(colourconv_framebuffer PROPERTIES OUTPUT_NAME colourconv-framebuffer)
 
 # The file I/O (src/io/): PNGs through libpng (their image data deflated by
-# zlib directly, on several threads: src/io/png_idat.hpp), ICC profiles
-# through Little CMS 2, and every other image file through OpenImageIO, which
+# zlib directly, on several threads: src/io/png_idat.hpp), JPEG writing
+# through libjpeg (src/io/jpeg_file.hpp says why), ICC profiles through
+# Little CMS 2, and every other image file through OpenImageIO, which
 # is not linked here (below). They are private to the library — no public header
 # includes them. Both come from pkg-config; imported targets put their include
 # folders on the command line as system folders, which keeps their headers'
 # warnings out of ours.
-pkg_check_modules(COLOURCONV_IO REQUIRED IMPORTED_TARGET libpng zlib lcms2)
+pkg_check_modules(COLOURCONV_IO REQUIRED IMPORTED_TARGET libpng zlib lcms2 libjpeg)
 target_link_libraries(colourconv_framebuffer PRIVATE PkgConfig::COLOURCONV_IO ${CMAKE_DL_LIBS})
 
 # Animated GIFs (colour cycling) through giflib, which Debian ships without

@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 
 packages=(g++ cmake make pkg-config googletest libgtest-dev libgmock-dev libbenchmark-dev
           libcli11-dev libfmt-dev nlohmann-json3-dev liblcms2-dev libopencolorio-dev
-          libopenimageio-dev libpng-dev zlib1g-dev libgif-dev libtbb-dev libhwy-dev
+          libopenimageio-dev libpng-dev zlib1g-dev libjpeg62-turbo-dev libgif-dev libtbb-dev libhwy-dev
           imagemagick pngquant)  # the last two: the palette-quality comparison test
 
 source scripts/debian-packages.sh

@@ -17,7 +17,7 @@ cd "$(dirname "$0")/.."
 arch=arm64 triplet=aarch64-linux-gnu
 packages=(g++-$triplet cmake make pkg-config file libcli11-dev nlohmann-json3-dev
           libfmt-dev:$arch libhwy-dev:$arch libtbb-dev:$arch libpng-dev:$arch zlib1g-dev:$arch
-          liblcms2-dev:$arch libgif-dev:$arch)
+          liblcms2-dev:$arch libjpeg62-turbo-dev:$arch libgif-dev:$arch)
 
 source scripts/debian-packages.sh
 install_missing cross-compile --arch $arch "${packages[@]}"

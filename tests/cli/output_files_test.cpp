@@ -94,7 +94,8 @@ TEST_F(OutputFiles, ANameNearTheLimitIsWritten) {
 // Past `ulimit -f` the write fails (the command ignores SIGXFSZ), for every
 // file type: a failure status, the old file intact and no temporary left.
 // (BMP and Targa: OpenImageIO's writers report success, so the file's size
-// is checked; JPEG: libjpeg ends the process itself, with its own line.)
+// is checked; JPEG is written through libjpeg with an error manager that
+// returns, where OpenImageIO's let libjpeg end the process.)
 TEST_F(OutputFiles, AFileSizeLimitFailsTheWriteAndKeepsTheOldFile) {
   const fs::path in = ppm();
   for (const char* type : {"png", "tif", "bmp", "tga", "jpg", "exr", "raw"}) {
@@ -104,6 +105,9 @@ TEST_F(OutputFiles, AFileSizeLimitFailsTheWriteAndKeepsTheOldFile) {
     EXPECT_EQ(WEXITSTATUS(raw), 1) << type << ": a failed write is the system's, not bad input";
     const std::string err = read_file(dir_ / "err");
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << type << ": " << err;
+    // colourconv's line, naming the file (libjpeg's default handler printed
+    // its own and ended the process).
+    EXPECT_EQ(err.rfind("colourconv: " + out.string() + ": ", 0), 0u) << type << ": " << err;
     EXPECT_EQ(read_file(out), "old") << type;
     EXPECT_TRUE(temporaries().empty()) << type << ": " << temporaries().front();
   }

@@ -16,6 +16,7 @@
 #include "detail/pixel_codec.hpp"
 #include "io/atomic_file.hpp"
 #include "io/bmp_file.hpp"
+#include "io/jpeg_file.hpp"
 #include "io/oiio_file.hpp"
 #include "io/png_file.hpp"
 #include "io/raw_file.hpp"
@@ -826,12 +827,13 @@ Result<WriteReport> ImageWriter::complete() {
         s.oiio.format = "bmp";
         written = io_detail::write_with_oiio(file, s.path, pixels, s.oiio);
         break;
-      case FileType::TIFF:
       case FileType::JPEG:
+        written = io_detail::write_jpeg(file, s.path, pixels, s.oiio.jpeg_quality, s.oiio.icc);
+        break;
+      case FileType::TIFF:
       case FileType::OpenEXR:
       case FileType::TGA:
         s.oiio.format = s.type == FileType::TIFF      ? "tiff"
-                        : s.type == FileType::JPEG    ? "jpeg"
                         : s.type == FileType::OpenEXR ? "openexr"
                                                       : "targa";
         written = io_detail::write_with_oiio(file, s.path, pixels, s.oiio);

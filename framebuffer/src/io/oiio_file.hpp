@@ -1,6 +1,7 @@
 // Image files through OpenImageIO: every format it reads except PNG (TIFF,
-// JPEG, OpenEXR, BMP other than palette ones, Targa, GIF, …) and TIFF, JPEG,
-// OpenEXR, BMP (24/32-bit) and Targa for writing.
+// JPEG, OpenEXR, BMP other than palette ones, Targa, GIF, …) and TIFF,
+// OpenEXR, BMP (24/32-bit) and Targa for writing (JPEG is written through
+// libjpeg: jpeg_file.hpp).
 //
 // OpenImageIO is not linked into the library: its code lives in the module
 // libcolourconv-oiio.so (framebuffer/modules/oiio_module.cpp, behind

@@ -36,7 +36,8 @@
 //         tRNS chunk when any entry has alpha < 255. Float → 16-bit.
 //   TIFF  grey, grey + alpha, RGB, RGBA in 8 and 16 bits, half and float,
 //         straight or associated alpha.
-//   JPEG  GREY8 and RGB888 (16-bit and float → 8-bit); no alpha.
+//   JPEG  GREY8 and RGB888 (16-bit and float → 8-bit); no alpha; through
+//         libjpeg (baseline quantisation tables at jpeg_quality, 4:2:0).
 //   EXR   RGB16F, RGBA16F_PRE, RGB32F, RGBA32F_PRE, GREY32F (Y), linear:
 //         values are converted to the linear form of their space, 8-bit
 //         samples to half, 16-bit to float, straight alpha pre-multiplied.
