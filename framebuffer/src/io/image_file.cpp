@@ -3,6 +3,7 @@
 #include "colourconv/fb/io/image_stream.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
@@ -356,9 +357,14 @@ struct NonFiniteSamples {
     for (std::size_t y = 0; y < rows.height(); ++y) {
       const std::byte* row = rows.row(y);
       for (std::size_t i = 0; i + bytes <= rows.layout().row_bytes(); i += bytes) {
-        std::uint32_t v = 0;  // the samples are little-endian in memory
-        for (std::size_t k = 0; k < bytes; ++k)
-          v |= static_cast<std::uint32_t>(row[i + k]) << (8 * k);
+        // The samples are little-endian in memory.
+        std::uint32_t v = 0;
+        if constexpr (std::endian::native == std::endian::little) {
+          std::memcpy(&v, row + i, bytes);
+        } else {
+          for (std::size_t k = 0; k < bytes; ++k)
+            v |= static_cast<std::uint32_t>(row[i + k]) << (8 * k);
+        }
         const bool non_finite = half ? (v & 0x7C00) == 0x7C00 : (v & 0x7F800000) == 0x7F800000;
         if (non_finite && count++ == 0) this->x = i / per_pixel, this->y = first_row + y;
       }
