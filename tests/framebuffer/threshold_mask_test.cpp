@@ -500,6 +500,82 @@ TEST(BlueNoise, SparseLevelsKeepTheirSpacingAcrossTheSeams) {
   }
 }
 
+// Void-and-cluster as Ulichney states it, every search a scan of the whole
+// field (the library keeps each row's extremes instead, to make a 256² mask
+// in a second rather than thirteen): the same ranks, ties included, at
+// every size and seed tried. The steps, the kernel and the generator are
+// the library's (blue_noise.cpp): only the searches differ.
+std::vector<std::uint32_t> reference_blue_noise(int size, std::uint64_t seed) {
+  const auto n = static_cast<std::size_t>(size), count = n * n;
+  std::vector<int> offsets;
+  std::vector<double> weights;
+  for (int d = 0; d < size; ++d) {
+    const int wrapped = std::min(d, size - d);
+    if (wrapped <= 9) {
+      offsets.push_back(d);
+      weights.push_back(std::exp(-static_cast<double>(wrapped) * wrapped / (2 * 1.5 * 1.5)));
+    }
+  }
+  std::vector<double> energy(count, 0.0);
+  std::vector<char> ones(count, 0);
+  const auto set = [&](std::size_t i, bool one) {
+    ones[i] = one;
+    const std::size_t px = i % n, py = i / n;
+    for (std::size_t a = 0; a < offsets.size(); ++a)
+      for (std::size_t b = 0; b < offsets.size(); ++b)
+        energy[(py + static_cast<std::size_t>(offsets[a])) % n * n +
+               (px + static_cast<std::size_t>(offsets[b])) % n] +=
+            (one ? 1.0 : -1.0) * weights[a] * weights[b];
+  };
+  const auto search = [&](bool among_ones) {
+    std::size_t best = 0;
+    double value = among_ones ? -std::numeric_limits<double>::infinity()
+                              : std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < count; ++i)
+      if ((ones[i] != 0) == among_ones && (among_ones ? energy[i] > value : energy[i] < value))
+        value = energy[i], best = i;
+    return best;
+  };
+  std::size_t seeded = std::max<std::size_t>(count / 10, 1);
+  std::uint64_t state = seed;
+  for (std::size_t placed = 0; placed < seeded;) {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    const std::size_t i = static_cast<std::size_t>(((z ^ (z >> 31)) >> 32) * count >> 32);
+    if (!ones[i]) set(i, true), ++placed;
+  }
+  for (std::size_t step = 0; step < 4 * count; ++step) {
+    const std::size_t cluster = search(true);
+    set(cluster, false);
+    const std::size_t hole = search(false);
+    set(hole, true);
+    if (hole == cluster) break;
+  }
+  std::vector<std::uint32_t> rank(count);
+  const std::vector<double> relaxed_energy = energy;
+  const std::vector<char> relaxed_ones = ones;
+  for (std::size_t left = seeded; left > 0; --left) {
+    const std::size_t cluster = search(true);
+    set(cluster, false);
+    rank[cluster] = static_cast<std::uint32_t>(left - 1);
+  }
+  energy = relaxed_energy, ones = relaxed_ones;
+  for (std::size_t filled = seeded; filled < count; ++filled) {
+    const std::size_t hole = search(false);
+    set(hole, true);
+    rank[hole] = static_cast<std::uint32_t>(filled);
+  }
+  return rank;
+}
+
+TEST(BlueNoise, RowExtremesGiveTheWholeFieldSearchsMask) {
+  for (int size : {4, 5, 9, 16, 23, 32})
+    for (std::uint64_t seed : {1u, 7u, 12345u})
+      EXPECT_EQ(blue_noise_mask(size, seed)->rank, reference_blue_noise(size, seed))
+          << size << ", seed " << seed;
+}
+
 TEST(BlueNoise, RejectsOtherSizes) {
   for (int size : {-1, 0, 3, 257, 1024}) {
     const Result<ThresholdMask> m = blue_noise_mask(size);

@@ -25,9 +25,21 @@ constexpr int kRadius = 9;      // beyond it the Gaussian is below 2.3e-10
 // The ones of a binary pattern on the torus and their energy: each one
 // spreads the Gaussian kernel round itself, so a pixel's energy is high in
 // a cluster of ones and low in a void.
+//
+// Each row keeps its tightest cluster and largest void, recomputed only for
+// the rows a change reaches (the kernel's 2·kRadius + 1 rows at most), so a
+// search scans one entry a row rather than every pixel: for a 256² mask a
+// step costs about 10 000 reads rather than 65 536, and the mask comes out
+// the same, ties and all (the first in row order wins either way).
 class EnergyField {
  public:
-  explicit EnergyField(int size) : size_(size), energy_(cells(size), 0.0), ones_(cells(size), 0) {
+  explicit EnergyField(int size)
+      : size_(size),
+        energy_(cells(size), 0.0),
+        ones_(cells(size), 0),
+        row_cluster_(static_cast<std::size_t>(size), kNone),
+        row_void_(static_cast<std::size_t>(size), kNone),
+        stale_(static_cast<std::size_t>(size), 1) {
     // The distinct torus offsets within the cut, each once even when the
     // torus is smaller than the kernel, with their 1-D weights: the 2-D
     // kernel exp(−(dx² + dy²)/2σ²) is the product of two.
@@ -52,6 +64,7 @@ class EnergyField {
     for (std::size_t a = 0; a < offsets_.size(); ++a) {
       int y = py + offsets_[a];
       if (y >= size_) y -= size_;
+      stale_[static_cast<std::size_t>(y)] = 1;
       double* row = energy_.data() + static_cast<std::size_t>(y) * size_;
       const double wy = sign * weights_[a];
       for (std::size_t b = 0; b < offsets_.size(); ++b) {
@@ -66,21 +79,23 @@ class EnergyField {
 
   // The one of highest energy (the tightest cluster), or the zero of lowest
   // (the largest void); the first in row order on a tie.
-  std::size_t tightest_cluster() const {
+  std::size_t tightest_cluster() {
+    refresh();
     std::size_t best = 0;
     double value = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < energy_.size(); ++i)
-      if (ones_[i] && energy_[i] > value) {
+    for (const std::size_t i : row_cluster_)
+      if (i != kNone && energy_[i] > value) {
         value = energy_[i];
         best = i;
       }
     return best;
   }
-  std::size_t largest_void() const {
+  std::size_t largest_void() {
+    refresh();
     std::size_t best = 0;
     double value = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < energy_.size(); ++i)
-      if (!ones_[i] && energy_[i] < value) {
+    for (const std::size_t i : row_void_)
+      if (i != kNone && energy_[i] < value) {
         value = energy_[i];
         best = i;
       }
@@ -88,9 +103,36 @@ class EnergyField {
   }
 
  private:
+  static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+
+  // Each changed row's extremes again, by the same scan and the same
+  // strict comparisons as the whole-field search: the first in the row wins
+  // a tie, and rows are searched in order, so the first in row order does.
+  void refresh() {
+    const auto n = static_cast<std::size_t>(size_);
+    for (std::size_t y = 0; y < n; ++y) {
+      if (!stale_[y]) continue;
+      stale_[y] = 0;
+      std::size_t cluster = kNone, hole = kNone;
+      double high = -std::numeric_limits<double>::infinity();
+      double low = std::numeric_limits<double>::infinity();
+      for (std::size_t i = y * n; i < (y + 1) * n; ++i) {
+        if (ones_[i]) {
+          if (energy_[i] > high) high = energy_[i], cluster = i;
+        } else if (energy_[i] < low) {
+          low = energy_[i], hole = i;
+        }
+      }
+      row_cluster_[y] = cluster;
+      row_void_[y] = hole;
+    }
+  }
+
   int size_;
   std::vector<double> energy_;
   std::vector<unsigned char> ones_;
+  std::vector<std::size_t> row_cluster_, row_void_;  // per row, kNone where it has none
+  std::vector<unsigned char> stale_;                 // rows whose extremes are out of date
   std::vector<int> offsets_;
   std::vector<double> weights_;
 };
