@@ -72,6 +72,9 @@ TEST_F(Options, WritingOverTheInputNeedsInPlace) {
   const Outcome c = run({"composite", in.string(), example("ocean.png"), in.string()});
   EXPECT_EQ(c.status, 2) << c.err;
   EXPECT_EQ(read_file(in), original);
+  // A file of two names is refused even in place (OutputFiles.AHardLinkedOutputIsRefused).
+  EXPECT_EQ(run({"image", in.string(), in.string(), "--in-place"}).status, 2);
+  fs::remove(link);
   const Outcome r = run({"image", in.string(), in.string(), "--to", "display-p3", "--in-place"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(read_file(in), original);

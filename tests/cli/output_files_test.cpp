@@ -83,6 +83,23 @@ TEST_F(OutputFiles, SymlinksAndSpecialFilesAtTheOutputAreRefused) {
 
 // A 253-byte name is legal (255 is the limit); the temporary beside it is
 // cut to fit, not refused by the file system.
+// A hard-linked output would be split by the rename (this name a new file,
+// the others the old contents): refused, both names untouched.
+TEST_F(OutputFiles, AHardLinkedOutputIsRefused) {
+  const fs::path in = ppm(), out = write("out.png", "old"), other = dir_ / "other.png";
+  ASSERT_EQ(::link(out.c_str(), other.c_str()), 0);
+  const Outcome r = run({"image", in.string(), out.string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "colourconv: " + out.string() +
+                       ": is one of 2 hard links to a file; replacing it would leave the other "
+                       "names the old contents (write elsewhere, or remove the other links)\n");
+  EXPECT_EQ(read_file(out), "old");
+  EXPECT_EQ(read_file(other), "old");
+  EXPECT_TRUE(temporaries().empty());
+  fs::remove(other);
+  EXPECT_EQ(run({"image", in.string(), out.string()}).status, 0);
+}
+
 TEST_F(OutputFiles, ANameNearTheLimitIsWritten) {
   const fs::path out = dir_ / (std::string(249, 'n') + ".png");
   const Outcome r = run({"image", ppm().string(), out.string()});

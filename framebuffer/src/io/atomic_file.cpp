@@ -85,6 +85,13 @@ Result<std::optional<Existing>> existing(const std::filesystem::path& target) {
     return Error{prefix(target) +
                  "is not a regular file (a FIFO, device or socket); expected a regular file or "
                  "a new name"};
+  // A file of several names would keep its old contents under the others:
+  // the rename gives this name a new file. Refused like a link, so that no
+  // name of it goes stale unsaid.
+  if (st.st_nlink > 1)
+    return Error{prefix(target) + "is one of " + std::to_string(st.st_nlink) +
+                 " hard links to a file; replacing it would leave the other names the old "
+                 "contents (write elsewhere, or remove the other links)"};
   return std::optional<Existing>(Existing{true, static_cast<mode_t>(st.st_mode & 07777)});
 }
 
