@@ -36,7 +36,9 @@ for t in "${targets[@]}"; do
   rc=$?
   set -e
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo 0)
-  found=$(find "$crashes" -type f | wc -l)
+  # crash-, oom-, timeout- and leak- files are findings; slow-unit- files
+  # only mark inputs that took long (a loaded machine makes many).
+  found=$(find "$crashes" -type f ! -name 'slow-unit-*' | wc -l)
   printf '%-14s %12s %8s %s\n' "$t" "${runs:-0}" "$found" "$(ls "$work" | wc -l) inputs"
   if ((rc != 0)); then
     status=1
