@@ -72,9 +72,7 @@ std::string error_of(const T* object) {
 // rest (libtiff says the same thing once per strip), and without the file's
 // name, which OpenImageIO's JPEG reader appends in brackets and the library
 // puts in front.
-std::string read_error_of(oiio::ImageInput& in, std::string_view path) {
-  std::string all = in.geterror();
-  if (all.empty()) all = oiio::geterror();
+std::string summary_of(std::string all, std::string_view path) {
   const std::string named = " (\"" + std::string(path) + "\")";
   for (std::size_t at; (at = all.find(named)) != std::string::npos;) all.erase(at, named.size());
   std::size_t lines = 0;
@@ -90,6 +88,17 @@ std::string read_error_of(oiio::ImageInput& in, std::string_view path) {
   first = one_line(first);
   if (lines > 1) first += "; " + std::to_string(lines - 1) + " more like it";
   return first;
+}
+
+// Everything the reader said (reading clears it).
+std::string said_by(oiio::ImageInput& in) {
+  std::string all = in.geterror();
+  if (all.empty()) all = oiio::geterror();
+  return all;
+}
+
+std::string read_error_of(oiio::ImageInput& in, std::string_view path) {
+  return summary_of(said_by(in), path);
 }
 
 bool equal_ignoring_case(std::string_view a, std::string_view b) {
@@ -266,8 +275,10 @@ int read(const char* path, const Reader& reader) {
   }
   // A read that succeeds may still report what its decoder said on the way.
   if (in->has_error()) {
-    const std::string said = read_error_of(*in, path);
-    if (format == "jpeg" && !jpeg_data_ends_early(said))
+    // Every message counts, not only the first the summary quotes: a cut
+    // JPEG may warn of extraneous bytes before it runs out.
+    const std::string all = said_by(*in), said = summary_of(all, path);
+    if (format == "jpeg" && !jpeg_data_ends_early(all))
       reader.put(colourconv_oiio_note, "OpenImageIO: " + said);
     else
       return reader.fail("its data ends early or is damaged (" + said +
