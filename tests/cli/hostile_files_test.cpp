@@ -196,7 +196,9 @@ TEST_F(HostileFiles, AFileThatEndsEarlyCostsOnlyWhatItHeld) {
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("cut.png: not a readable PNG"), std::string::npos) << r.err;
-  EXPECT_LT(peak, 96 * 1024) << "peak resident memory (KiB) of the run";
+  // Below the image's 192 MB, which zero-filling it cost whole (a peak of
+  // 195 MB); AddressSanitizer's own memory takes this run to about 106 MB.
+  EXPECT_LT(peak, 150 * 1024) << "peak resident memory (KiB) of the run";
   EXPECT_FALSE(fs::exists(dir_ / "out.png"));
 }
 
@@ -231,7 +233,9 @@ TEST_F(HostileFiles, ARawStrideIsBoundedByTheFile) {
   long peak = 0;
   const Outcome r = run_measured(one_row, peak);
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_LT(peak, 96 * 1024) << "peak resident memory (KiB) of the run";
+  // The stride's 4 GB was allocated whole before; the bound leaves room for
+  // AddressSanitizer's own memory.
+  EXPECT_LT(peak, 256 * 1024) << "peak resident memory (KiB) of the run";
   std::vector<std::string> two_rows = one_row;
   two_rows[5] = "128", two_rows[7] = "2";
   const Outcome t = run(two_rows);
