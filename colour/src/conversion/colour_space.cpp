@@ -230,20 +230,24 @@ bool all_finite(std::span<const double> v) noexcept {
 }
 
 // ConvertedColour's rule: no colour rather than part of one.
-ConvertedColour checked(ConvertedColour out, std::size_t channels, bool finite) noexcept {
-  for (std::size_t i = 0; i < channels; ++i) finite = finite && std::isfinite(out.values[i]);
-  if (finite) return out;
+ConvertedColour no_colour() noexcept {
   ConvertedColour none;
   none.values.fill(std::numeric_limits<double>::quiet_NaN());
   none.undefined = true;
   return none;
 }
 
+// `out`, unless it or what it came from (`finite` false) is not finite.
+ConvertedColour checked(ConvertedColour out, std::size_t channels, bool finite) noexcept {
+  for (std::size_t i = 0; i < channels; ++i) finite = finite && std::isfinite(out.values[i]);
+  return finite ? out : no_colour();
+}
+
 }  // namespace
 
 ConvertedColour Conversion::apply(std::span<const double> in) const noexcept {
   const bool finite = all_finite(in.first(std::min(in.size(), from_.channels())));
-  if (!finite) return checked({}, to_.channels(), false);
+  if (!finite) return no_colour();
   const XYZ c = to_hub(in);
   const XYZ& W = white_;
   ConvertedColour out;
@@ -301,7 +305,7 @@ Vector3 Conversion::to_linear_RGB(std::span<const double> in) const noexcept {
 }
 
 ConvertedColour Conversion::from_linear_RGB(const Vector3& linear) const noexcept {
-  if (!all_finite(linear.v)) return checked({}, to_.channels(), false);
+  if (!all_finite(linear.v)) return no_colour();
   ConvertedColour out;
   auto set = [&](double a, double b, double d) { out.values = {a, b, d, 0}; };
   out.out_of_gamut = out_of_gamut(linear);
