@@ -129,6 +129,13 @@ void refuse_overwriting_an_input(const std::vector<std::string>& inputs, const s
   }
 }
 
+void refuse_overflowing_colour(std::string_view what, std::string_view space) {
+  throw InputError(fmt::format(
+      "{}: its {} is not finite (a value overflows); expected values of a size the conversion "
+      "can carry",
+      what, space));
+}
+
 void add_max_pixels_option(CLI::App& app, std::uint64_t& max_pixels) {
   app.add_option("--max-pixels", max_pixels,
                  fmt::format("Refuse an input image of more pixels than N, before reading its "

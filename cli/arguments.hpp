@@ -44,6 +44,10 @@ CLI::Validator whole_number_at_least(unsigned long long minimum);
 void refuse_overwriting_an_input(const std::vector<std::string>& inputs, const std::string& out,
                                  bool in_place);
 
+// A colour whose conversion gives no finite result (ConvertedColour::
+// undefined): "WHAT: its SPACE is not finite (a value overflows); …".
+[[noreturn]] void refuse_overflowing_colour(std::string_view what, std::string_view space);
+
 // --max-pixels N for a command that reads image files: a file whose header
 // claims more pixels is refused before anything is allocated for it.
 void add_max_pixels_option(CLI::App& app, std::uint64_t& max_pixels);

@@ -197,10 +197,7 @@ int run_convert(const ConvertOptions& o) {
     if (r.colour.undefined) {
       std::string values;
       for (double v : in) values += (values.empty() ? "" : " ") + fmt::format("{}", v);
-      throw InputError(fmt::format(
-          "{} ({}): its {} is not finite (a value overflows); expected values of a size the "
-          "conversion can carry",
-          labels[i], values, s.to.name));
+      refuse_overflowing_colour(fmt::format("{} ({})", labels[i], values), s.to.name);
     }
     results.push_back(r);
   }

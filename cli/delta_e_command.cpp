@@ -42,10 +42,7 @@ int run(const Options& o) {
   const ConvertedColour b = conversion.apply(colour(space, o.second, "C2"));
   for (const auto& [c, name, text] : {std::tuple{&a, "C1", &o.first}, {&b, "C2", &o.second}})
     if (c->undefined)
-      throw InputError(
-          fmt::format("{} '{}': its {} is not finite (a value overflows); expected "
-                      "values of a size the conversion can carry",
-                      name, *text, ok ? "OKLab" : "CIELAB"));
+      refuse_overflowing_colour(fmt::format("{} '{}'", name, *text), ok ? "OKLab" : "CIELAB");
   const Lab lab1{a.values[0], a.values[1], a.values[2]},
       lab2{b.values[0], b.values[1], b.values[2]};
   double d = 0;

@@ -57,10 +57,6 @@ std::string prefix(const std::filesystem::path& path) {
   return path.string() + ": ";
 }
 
-std::string system_error_text(int error) {
-  return std::generic_category().message(error);
-}
-
 namespace {
 
 // What stands at `target` now: nothing, a regular file (and its permission

@@ -42,8 +42,6 @@ class TempFile {
 
 // "PATH: " for messages.
 std::string prefix(const std::filesystem::path& path);
-// strerror(errno) as a string.
-std::string system_error_text(int error);
 using colourconv::system_error;  // result.hpp
 
 }  // namespace colourconv::fb::io_detail

@@ -94,13 +94,14 @@ Result<bool> write_jpeg(const std::filesystem::path& file, const std::filesystem
   if (out == nullptr) return system_error(prefix(name) + "cannot open it for writing", errno);
   jpeg_compress_struct c{};
   Failure failure{};
-  const bool compressed = compress(&c, &failure, out, &picture);
-  const int error = errno;
-  const bool closed = std::fclose(out) == 0;
-  if (!compressed)
+  // libjpeg flushes and checks the stream itself when it finishes
+  // (term_destination); fclose's own failure is the last to look for.
+  if (!compress(&c, &failure, out, &picture)) {
+    std::fclose(out);
     return Error{prefix(name) + "cannot write it (libjpeg: " + failure.message + ")",
                  ErrorKind::System};
-  if (!closed) return system_error(prefix(name) + "write error", error == 0 ? errno : error);
+  }
+  if (std::fclose(out) != 0) return system_error(prefix(name) + "write error", errno);
   return true;
 }
 
